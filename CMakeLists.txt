@@ -1,0 +1,29 @@
+cmake_minimum_required(VERSION 3.13.4)
+
+find_package(deal.II 9.4 REQUIRED
+  HINTS ${deal.II_DIR} ${DEAL_II_DIR} $ENV{DEAL_II_DIR})
+
+# Debian's deal.II defaults to "DebugRelease", which would build and test
+# everything twice; spatula is a Release program unless asked otherwise.
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE "Release" CACHE STRING "Debug or Release" FORCE)
+endif()
+deal_ii_initialize_cached_variables()
+
+project(spatula LANGUAGES CXX)
+
+file(GLOB spatula_sources ${CMAKE_SOURCE_DIR}/source/*.cc)
+list(REMOVE_ITEM spatula_sources ${CMAKE_SOURCE_DIR}/source/main.cc)
+
+# The physics lives in a library so that the tests link exactly the code the
+# program runs.
+add_library(spatula_core SHARED ${spatula_sources})
+target_include_directories(spatula_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
+deal_ii_setup_target(spatula_core)
+
+add_executable(spatula ${CMAKE_SOURCE_DIR}/source/main.cc)
+target_link_libraries(spatula spatula_core)
+deal_ii_setup_target(spatula)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,90 @@
+#ifndef spatula_friction_law_h
+#define spatula_friction_law_h
+
+#include <spatula/adhesion_law.h>
+
+#include <cmath>
+
+namespace spatula
+{
+  enum class ContactState : unsigned char
+  {
+    free  = 0, ///< d >= d_cut: no friction
+    stick = 1,
+    slip  = 2
+  };
+
+  /**
+   * Model EA of Mergel, Sahli, Scheibert & Sauer (2019) on a rigid flat
+   * substrate (model.md §4): the sliding threshold follows the signed
+   * adhesion traction,
+   *   T_sl(d) = mu_s [ T_n(d) - T_n(d_cut) ]  for d < d_cut, else 0,
+   * and sticking is regularised by a penalty eps_t on the tangential gap
+   * g = xi - xi0 to the anchor xi0. The return map is a pure function of the
+   * current (xi, d) and the committed anchor.
+   */
+  class FrictionLaw
+  {
+  public:
+    struct Response
+    {
+      double       traction;  ///< T_t per reference area
+      double       d_dxi;     ///< dT_t / dxi
+      double       d_dd;      ///< dT_t / dd
+      ContactState state;
+    };
+
+    FrictionLaw(const AdhesionLaw &adhesion,
+                const double       coefficient,
+                const double       s_cut,
+                const double       penalty)
+      : adhesion(adhesion)
+      , coefficient(coefficient)
+      , penalty(penalty)
+      , d_cut(s_cut * adhesion.maximum_attraction_gap() +
+              (1. - s_cut) * adhesion.equilibrium_gap())
+      , traction_at_cut(adhesion.traction(d_cut))
+    {}
+
+    double threshold(const double d) const
+    {
+      return d < d_cut ? coefficient * (adhesion.traction(d) - traction_at_cut) : 0.;
+    }
+
+    /// Predictor-corrector return map for the tangential gap g at gap d.
+    Response evaluate(const double g, const double d) const
+    {
+      if (d >= d_cut)
+        return {0., 0., 0., ContactState::free};
+      const double trial = -penalty * g;
+      const double limit = threshold(d);
+      if (std::abs(trial) <= limit)
+        return {trial, -penalty, 0., ContactState::stick};
+      const double s = g > 0 ? 1. : -1.;
+      return {-s * limit, 0., -s * coefficient * adhesion.stiffness(d),
+              ContactState::slip};
+    }
+
+    /// The anchor after a converged step that ended in response r at xi.
+    double updated_anchor(const double xi, const double anchor, const Response &r) const
+    {
+      switch (r.state)
+        {
+          case ContactState::stick:
+            return anchor;
+          case ContactState::slip:
+            return xi + r.traction / penalty;
+          default:
+            return xi;
+        }
+    }
+
+    const AdhesionLaw adhesion;
+    const double      coefficient;
+    const double      penalty;
+    const double      d_cut;
+    const double      traction_at_cut;
+  };
+} // namespace spatula
+
+#endif

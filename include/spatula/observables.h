@@ -1,0 +1,92 @@
+#ifndef spatula_observables_h
+#define spatula_observables_h
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace spatula
+{
+  /**
+   * What is measured at a converged state (model.md §6), in reported units:
+   * forces in nN and energies in aJ for the full width w_pad, lengths in nm,
+   * angles in degrees. One row of history.csv.
+   */
+  struct StepRecord
+  {
+    unsigned int step     = 0;
+    double       ubar     = 0.;
+    double       theta_sh = 0.;
+    /// Force of the grip on the strip, from the reactions at RS.
+    double F_T = 0., F_N = 0., F_res = 0., alpha = 0.;
+    /// The same force from the pad: -w_pad times the integrated traction.
+    double F_pad_T = 0., F_pad_N = 0.;
+    double Pi_int = 0., Pi_a = 0.;
+    /// Energy in the sticking penalty springs of the friction model.
+    double Pi_t = 0.;
+    /// Accumulated friction dissipation, external work, viscous work.
+    double D_fric = 0., W_ext = 0., W_visc = 0.;
+    double uPx = 0.;
+    /// Reference length of the pad with d < d_cut, and the part that slips.
+    double contact_length = 0., slip_fraction = 0.;
+    unsigned int newton_iterations = 0;
+    unsigned int step_cuts         = 0;
+    double       step_size         = 0.;
+    /// The step ended an instability passed by continuation.
+    bool jump = false;
+
+    /// W_ext - (dPi_int + dPi_a + dPi_t + D_fric + W_visc) since the start.
+    double energy_balance_residual(const StepRecord &initial) const
+    {
+      return W_ext - (Pi_int - initial.Pi_int) - (Pi_a - initial.Pi_a) -
+             (Pi_t - initial.Pi_t) - D_fric - W_visc;
+    }
+  };
+
+  /// An instability passed by continuation.
+  struct Jump
+  {
+    double       ubar = 0., theta_sh = 0.;
+    /// -(change of stored energy) + work of the grip - friction work.
+    double       energy_released = 0.;
+    double       viscous_work    = 0.;
+    double       adhesion_energy_change = 0.;
+    unsigned int pseudo_steps = 0;
+    /// Smallest eigenvalue of the tangent before the jump / initial one.
+    double       eigenvalue_ratio = 0.;
+    bool         detached = false;
+  };
+
+  /// The peeling events b, c, d, e of model.md §6 and alpha* = alpha(d).
+  struct PeelingEvents
+  {
+    std::optional<StepRecord> b, c, d, e;
+
+    /// alpha at d, and its change against d found with twice the final step.
+    double alpha_star        = 0.;
+    double alpha_star_change = 0.;
+    double eigenvalue_ratio_at_d = 0.;
+
+    /// Update b and c with the newest converged state (jumps excluded).
+    void observe(const std::vector<StepRecord> &records, const double Pi_a0);
+  };
+
+  struct RunSummary
+  {
+    std::string             status;  ///< detached, max_displacement_reached, failed
+    std::string             message;
+    PeelingEvents           events;
+    std::vector<Jump>       jumps;
+    std::vector<StepRecord> records;
+    double       Pi_a0 = 0.;
+    double       F_res_max = 0., F_T_max = 0., F_N_max = 0.;
+    unsigned int n_steps = 0, n_newton_iterations = 0, n_step_cuts = 0;
+    unsigned int n_dofs = 0;
+    double       wall_time = 0.;
+    /// max over the run of |energy balance residual| / max(W_ext)
+    double       energy_balance_error = 0.;
+    double       initial_eigenvalue = 0.;
+  };
+} // namespace spatula
+
+#endif

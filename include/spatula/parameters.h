@@ -1,0 +1,206 @@
+#ifndef spatula_parameters_h
+#define spatula_parameters_h
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+/**
+ * The scene: one struct per subsection of the .prm file (step-44 style).
+ * Every default is the reference study's value (Gouravaraju, Sauer & Gautam,
+ * J. Adhesion 2021) in the program's units nm, nN, GPa, aJ and degrees.
+ */
+namespace spatula
+{
+  /**
+   * Bad input: carries one line that names the entry and its allowed values.
+   * main() prints it and exits with status 2.
+   */
+  class InputError : public std::runtime_error
+  {
+  public:
+    using std::runtime_error::runtime_error;
+  };
+
+  namespace Parameters
+  {
+    struct Geometry
+    {
+      double length       = 200.;
+      double height       = 10.;
+      double pad_fraction = 0.75;
+      double width        = 330.16;
+
+      static void declare(dealii::ParameterHandler &prm);
+      void        parse(dealii::ParameterHandler &prm);
+    };
+
+    struct Material
+    {
+      double youngs_modulus = 2.;
+      double poisson_ratio  = 0.2;
+
+      static void declare(dealii::ParameterHandler &prm);
+      void        parse(dealii::ParameterHandler &prm);
+    };
+
+    struct Adhesion
+    {
+      bool   enabled  = true;
+      double hamaker  = 0.1;
+      double d0       = 0.4;
+
+      static void declare(dealii::ParameterHandler &prm);
+      void        parse(dealii::ParameterHandler &prm);
+    };
+
+    struct Friction
+    {
+      bool   enabled     = true;
+      double coefficient = 0.3;
+      double s_cut       = 1.0;
+      double penalty     = 200.;
+
+      static void declare(dealii::ParameterHandler &prm);
+      void        parse(dealii::ParameterHandler &prm);
+    };
+
+    enum class LoadingType
+    {
+      I,
+      II,
+      III
+    };
+
+    enum class RotationCentre
+    {
+      midpoint,
+      corner_R
+    };
+
+    struct Loading
+    {
+      LoadingType    type                 = LoadingType::I;
+      double         peeling_angle        = 90.;
+      double         shaft_angle          = 0.;
+      RotationCentre rotation_centre      = RotationCentre::midpoint;
+      double         maximum_displacement = 1000.;
+
+      /// The angle of the pull after the shaft rotation (Type III pulls
+      /// along the rotated shaft, Type II vertically).
+      double pull_angle() const;
+      /// The shaft rotation applied before the pull (zero for Type I).
+      double rotation_angle() const;
+
+      static void declare(dealii::ParameterHandler &prm);
+      void        parse(dealii::ParameterHandler &prm);
+    };
+
+    struct StepControl
+    {
+      double       initial_step      = 0.25;
+      double       minimum_step      = 1e-4;
+      double       maximum_step      = 2.;
+      double       growth_factor     = 1.5;
+      double       cut_factor        = 0.5;
+      unsigned int easy_iterations   = 4;
+      double       rotation_step     = 1.;
+      double       jump_step         = 1e-2;
+      double       jump_energy       = 1e-3;
+
+      static void declare(dealii::ParameterHandler &prm);
+      void        parse(dealii::ParameterHandler &prm);
+    };
+
+    struct Mesh
+    {
+      unsigned int cells_along_length      = 240;
+      unsigned int cells_through_height    = 12;
+      unsigned int polynomial_degree       = 2;
+      unsigned int pad_quadrature_points   = 6;
+      bool         adaptive_refinement     = false;
+
+      static void declare(dealii::ParameterHandler &prm);
+      void        parse(dealii::ParameterHandler &prm);
+    };
+
+    enum class Strategy
+    {
+      newton,
+      linesearch
+    };
+
+    struct Solver
+    {
+      Strategy     strategy                 = Strategy::newton;
+      unsigned int max_newton_iterations    = 25;
+      double       residual_tolerance       = 1e-9;
+      double       step_tolerance           = 1e-12;
+      double       divergence_factor        = 1e6;
+      unsigned int stagnation_iterations    = 6;
+
+      static void declare(dealii::ParameterHandler &prm);
+      void        parse(dealii::ParameterHandler &prm);
+    };
+
+    struct Continuation
+    {
+      bool         enabled            = true;
+      double       initial_viscosity  = 1e-2;
+      double       reduction          = 0.5;
+      unsigned int max_pseudo_steps   = 400;
+      double       detached_fraction  = 0.01;
+
+      static void declare(dealii::ParameterHandler &prm);
+      void        parse(dealii::ParameterHandler &prm);
+    };
+
+    struct Output
+    {
+      std::string  directory    = "output";
+      unsigned int vtu_interval = 0;
+      bool         verbose      = true;
+      bool         timings      = true;
+
+      static void declare(dealii::ParameterHandler &prm);
+      void        parse(dealii::ParameterHandler &prm);
+    };
+  } // namespace Parameters
+
+  struct AllParameters
+  {
+    Parameters::Geometry     geometry;
+    Parameters::Material     material;
+    Parameters::Adhesion     adhesion;
+    Parameters::Friction     friction;
+    Parameters::Loading      loading;
+    Parameters::StepControl  step_control;
+    Parameters::Mesh         mesh;
+    Parameters::Solver       solver;
+    Parameters::Continuation continuation;
+    Parameters::Output       output;
+
+    /// The full parameter set as JSON, for summary.json.
+    std::string json;
+
+    static void declare(dealii::ParameterHandler &prm);
+    void        parse(dealii::ParameterHandler &prm);
+
+    /// The reference study: every entry at its default.
+    static AllParameters defaults();
+
+    /**
+     * Read a scene file (may be empty for the defaults), then apply the
+     * overrides "Subsection/Entry=value" in order. Throws InputError.
+     */
+    static AllParameters read(const std::string              &filename,
+                              const std::vector<std::string> &overrides = {});
+  };
+
+  /// Write every entry with its default and documentation in .prm format.
+  void print_parameters(std::ostream &out);
+} // namespace spatula
+
+#endif

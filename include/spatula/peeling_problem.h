@@ -1,0 +1,191 @@
+#ifndef spatula_peeling_problem_h
+#define spatula_peeling_problem_h
+
+#include <deal.II/base/timer.h>
+
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <spatula/adhesion_law.h>
+#include <spatula/assembly.h>
+#include <spatula/discretisation.h>
+#include <spatula/linear_solver.h>
+#include <spatula/load_path.h>
+#include <spatula/neo_hookean.h>
+#include <spatula/newton_solver.h>
+#include <spatula/observables.h>
+#include <spatula/pad_effects.h>
+#include <spatula/parameters.h>
+#include <spatula/step_control.h>
+
+#include <memory>
+
+namespace spatula
+{
+  class HistoryWriter;
+  class VtuWriter;
+
+  /**
+   * The driver (step-44's Solid): owns the discretisation, the scene's
+   * effects, the load path and the stepping, and writes the outputs.
+   * A converged step is the only place where contact history is committed.
+   */
+  template <int dim>
+  class PeelingProblem
+  {
+  public:
+    explicit PeelingProblem(const AllParameters &prm);
+    ~PeelingProblem();
+
+    /// Load the strip until it detaches (or the load path ends).
+    RunSummary run();
+
+    const Discretisation<dim> &discretisation() const
+    {
+      return disc;
+    }
+    const Assembler<dim> &assembler() const
+    {
+      return assembly;
+    }
+    /// The last converged displacement.
+    const dealii::Vector<double> &solution() const
+    {
+      return u;
+    }
+    /// Hanging nodes plus homogeneous Dirichlet rows at RS.
+    const dealii::AffineConstraints<double> &newton_constraints() const
+    {
+      return constraints;
+    }
+    const FrictionEffect<dim> *friction_effect() const
+    {
+      return friction.get();
+    }
+    const AdhesionEffect<dim> *adhesion_effect() const
+    {
+      return adhesion.get();
+    }
+    /// The observables of the current converged state (not committed).
+    StepRecord observe() const;
+    /// Initial adhesion energy, aJ (negative).
+    double initial_adhesion_energy() const
+    {
+      return Pi_a0;
+    }
+
+  private:
+    using Level = typename LoadPath<dim>::Level;
+
+    struct Attempt
+    {
+      dealii::Vector<double> u;
+      NewtonSolver::Result   newton;
+    };
+
+    /// A converged attempt, judged before it is accepted.
+    struct Candidate
+    {
+      dealii::Vector<double> residual_raw;
+      double                 stored_energy = 0.;
+      /// External work minus stored energy change and friction dissipation.
+      double                 released = 0.;
+      bool                   detached = false;
+    };
+
+    /// Everything a step changes, to go back when a jump must be retaken.
+    struct Snapshot
+    {
+      dealii::Vector<double>          u, velocity, residual_raw;
+      Level                           level;
+      std::vector<double>             grip_reaction;
+      std::unique_ptr<ContactHistory> history;
+      double                          D_fric, W_ext, W_visc, stored_energy;
+    };
+
+    void set_grip_values(dealii::Vector<double> &v, const Level &level) const;
+    void grip_rate(dealii::Vector<double> &g, const Level &level) const;
+    /// Assemble and factorise the tangent at the converged state, with the
+    /// stick/slip states it converged with (anchors before the last commit).
+    void factorize_converged_tangent(const Level &level);
+    void factorize_tangent(const dealii::Vector<double> &at, const Level &level);
+    /// du/ds from the factorised tangent and its load term.
+    void   update_velocity();
+    double smallest_eigenvalue() const;
+
+    dealii::Vector<double> predict(const Level &next, const double ds) const;
+    Attempt solve_from(dealii::Vector<double>        start,
+                       const Level                  &next,
+                       const double                  viscosity      = 0.,
+                       const dealii::Vector<double> *reference      = nullptr,
+                       const unsigned int            max_iterations = 0);
+    /// Pi_int + Pi_a + Pi_t of a state, aJ.
+    double    stored_energy(const dealii::Vector<double> &v) const;
+    Candidate judge(const dealii::Vector<double> &v) const;
+    /// Move the converged state to v: external work, friction commit; the
+    /// energy a jump releases is booked as dissipated by the jump.
+    void advance_state(const dealii::Vector<double> &v,
+                       const Level                  &next,
+                       const Candidate              &c,
+                       const bool                    jump);
+    void accept(const Attempt     &attempt,
+                const Candidate   &c,
+                const Level       &next,
+                const double       ds,
+                const unsigned int cuts,
+                const bool         jump);
+    bool     pass_instability(const Level &next, Jump &jump, Attempt &end, Candidate &c);
+    Snapshot snapshot() const;
+    void     restore(const Snapshot &s);
+
+    StepRecord observe(const dealii::Vector<double> &residual_raw) const;
+    void       report(const StepRecord &r) const;
+    void       report(const Jump &j) const;
+    void       finish();
+
+    const AllParameters prm;
+    const AdhesionLaw   adhesion_law;
+    const double        d_eq;
+
+    Discretisation<dim>                  disc;
+    const NeoHookean<dim>                material;
+    std::unique_ptr<AdhesionEffect<dim>> adhesion;
+    std::unique_ptr<FrictionEffect<dim>> friction;
+    Assembler<dim>                       assembly;
+    const LoadPath<dim>                  load_path;
+    const NewtonSolver                   newton;
+
+    dealii::AffineConstraints<double> constraints;
+    dealii::SparseMatrix<double>      jacobian;
+    DirectSolver                      direct_solver;
+
+    /// Converged state and its predictor direction du/ds.
+    dealii::Vector<double> u;
+    dealii::Vector<double> velocity;
+    /// Rate of the prescribed displacement, and the load term -C^T K g of
+    /// the last assembled Jacobian (the predictor's right-hand side).
+    dealii::Vector<double> g_rate;
+    dealii::Vector<double> load_term;
+    bool                   tangent_is_current = false;
+
+    Level                   level;
+    std::vector<StepRecord> records;
+    std::vector<double>     grip_reaction; ///< per grip dof, per unit depth
+    dealii::Vector<double>  residual_raw;  ///< R(u) of the converged state
+    dealii::Vector<double>  viscous_diagonal;
+    double                  Pi_a0 = 0.;
+    double                  D_fric = 0., W_ext = 0., W_visc = 0.;
+    double                  current_stored_energy = 0.;
+    double                  initial_eigenvalue = 0.;
+
+    RunSummary                     summary;
+    std::unique_ptr<HistoryWriter> history_writer;
+    std::unique_ptr<VtuWriter>     vtu_writer;
+    mutable dealii::TimerOutput    timer;
+    /// SPATULA_DEBUG set: every Newton solve is traced on stderr.
+    const bool debug;
+  };
+} // namespace spatula
+
+#endif

@@ -1,0 +1,291 @@
+#include <deal.II/base/work_stream.h>
+
+#include <deal.II/fe/fe_values.h>
+
+#include <deal.II/lac/full_matrix.h>
+
+#include <spatula/assembly.h>
+
+namespace spatula
+{
+  using namespace dealii;
+
+  namespace
+  {
+    template <int dim>
+    struct Scratch
+    {
+      Scratch(const FiniteElement<dim> &fe,
+              const Quadrature<dim>     &cell_quadrature,
+              const Quadrature<dim - 1> &face_quadrature,
+              const UpdateFlags          cell_flags)
+        : fe_values(fe, cell_quadrature, cell_flags)
+        , face_values(fe,
+                      face_quadrature,
+                      update_values | update_quadrature_points | update_JxW_values)
+        , grad_u(cell_quadrature.size())
+        , u_face(face_quadrature.size())
+      {}
+
+      Scratch(const Scratch &s)
+        : Scratch(s.fe_values.get_fe(),
+                  s.fe_values.get_quadrature(),
+                  s.face_values.get_quadrature(),
+                  s.fe_values.get_update_flags())
+      {}
+
+      FEValues<dim>               fe_values;
+      FEFaceValues<dim>           face_values;
+      std::vector<Tensor<2, dim>> grad_u;
+      std::vector<Tensor<1, dim>> u_face;
+    };
+
+    struct Copy
+    {
+      explicit Copy(const unsigned int n)
+        : K(n, n)
+        , R(n)
+        , b(n)
+        , g(n)
+        , dofs(n)
+      {}
+
+      FullMatrix<double>                   K;
+      Vector<double>                       R;
+      Vector<double>                       b;
+      Vector<double>                       g;
+      std::vector<types::global_dof_index> dofs;
+      bool                                 ok    = true;
+      bool                                 has_g = false;
+    };
+  } // namespace
+
+  template <int dim>
+  Assembler<dim>::Assembler(const Discretisation<dim>                 &discretisation,
+                            const NeoHookean<dim>                     &material,
+                            const std::vector<const PadEffect<dim> *> &effects)
+    : discretisation(discretisation)
+    , material(material)
+    , effects(effects)
+  {}
+
+  /**
+   * Bulk and pad contributions of one cell: the local residual, and with
+   * want_matrix also the local tangent.
+   */
+  template <int dim>
+  static void assemble_cell(const typename DoFHandler<dim>::active_cell_iterator &cell,
+                            const Discretisation<dim>                 &disc,
+                            const NeoHookean<dim>                     &material,
+                            const std::vector<const PadEffect<dim> *> &effects,
+                            const Vector<double>                      &u,
+                            const bool                                 want_matrix,
+                            Scratch<dim>                              &scratch,
+                            Copy                                      &copy)
+  {
+    const FiniteElement<dim> &fe = disc.fe;
+    const unsigned int        n  = fe.n_dofs_per_cell();
+    const FEValuesExtractors::Vector displacement(0);
+
+    copy.ok = true;
+    copy.R  = 0;
+    if (want_matrix)
+      copy.K = 0;
+    cell->get_dof_indices(copy.dofs);
+
+    auto &fv = scratch.fe_values;
+    fv.reinit(cell);
+    fv[displacement].get_function_gradients(u, scratch.grad_u);
+
+    Tensor<2, dim> P;
+    Tensor<4, dim> A;
+    std::vector<Tensor<2, dim>> AG(n);
+    for (const unsigned int q : fv.quadrature_point_indices())
+      {
+        const Tensor<2, dim> F = unit_symmetric_tensor<dim>() + scratch.grad_u[q];
+        if (!material.stress_and_tangent(F, P, A))
+          {
+            copy.ok = false;
+            return;
+          }
+        const double JxW = fv.JxW(q);
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            const unsigned int ci = fe.system_to_component_index(i).first;
+            copy.R(i) += (P[ci] * fv.shape_grad(i, q)) * JxW;
+          }
+        if (!want_matrix)
+          continue;
+        for (unsigned int j = 0; j < n; ++j)
+          {
+            const unsigned int    cj = fe.system_to_component_index(j).first;
+            const Tensor<1, dim> &G  = fv.shape_grad(j, q);
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int J = 0; J < dim; ++J)
+                {
+                  double s = 0;
+                  for (unsigned int L = 0; L < dim; ++L)
+                    s += A[i][J][cj][L] * G[L];
+                  AG[j][i][J] = s * JxW;
+                }
+          }
+        for (unsigned int i = 0; i < n; ++i)
+          {
+            const unsigned int    ci = fe.system_to_component_index(i).first;
+            const Tensor<1, dim> &G  = fv.shape_grad(i, q);
+            for (unsigned int j = 0; j < n; ++j)
+              copy.K(i, j) += G * AG[j][ci];
+          }
+      }
+
+    const unsigned int first = disc.pad.first_point_of_cell[cell->active_cell_index()];
+    if (effects.empty() || first == numbers::invalid_unsigned_int)
+      return;
+    for (const auto f : cell->face_indices())
+      if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == BoundaryId::pad)
+        {
+          auto &fa = scratch.face_values;
+          fa.reinit(cell, f);
+          fa[displacement].get_function_values(u, scratch.u_face);
+          for (const unsigned int q : fa.quadrature_point_indices())
+            {
+              const Point<dim> x = fa.quadrature_point(q) + scratch.u_face[q];
+              Tensor<1, dim>   T;
+              Tensor<2, dim>   dT;
+              for (const auto *e : effects)
+                if (!e->add_traction(first + q, x, T, dT))
+                  {
+                    copy.ok = false;
+                    return;
+                  }
+              const double w = disc.pad.weight[first + q];
+              for (unsigned int i = 0; i < n; ++i)
+                {
+                  const unsigned int ci = fe.system_to_component_index(i).first;
+                  const double       Ni = fa.shape_value(i, q) * w;
+                  if (Ni == 0.)
+                    continue;
+                  copy.R(i) -= Ni * T[ci];
+                  if (want_matrix)
+                    for (unsigned int j = 0; j < n; ++j)
+                      {
+                        const unsigned int cj = fe.system_to_component_index(j).first;
+                        copy.K(i, j) -= Ni * dT[ci][cj] * fa.shape_value(j, q);
+                      }
+                }
+            }
+        }
+  }
+
+  template <int dim>
+  bool Assembler<dim>::residual(const Vector<double> &u, Vector<double> &R) const
+  {
+    R.reinit(discretisation.dof_handler.n_dofs());
+    bool ok = true;
+    WorkStream::run(
+      discretisation.dof_handler.begin_active(),
+      discretisation.dof_handler.end(),
+      [&](const auto &cell, Scratch<dim> &scratch, Copy &copy) {
+        assemble_cell(cell, discretisation, material, effects, u, false, scratch, copy);
+      },
+      [&](const Copy &copy) {
+        ok = ok && copy.ok;
+        for (unsigned int i = 0; i < copy.dofs.size(); ++i)
+          R(copy.dofs[i]) += copy.R(i);
+      },
+      Scratch<dim>(discretisation.fe,
+                   discretisation.cell_quadrature,
+                   discretisation.pad_quadrature,
+                   update_gradients | update_JxW_values),
+      Copy(discretisation.fe.n_dofs_per_cell()));
+    return ok;
+  }
+
+  template <int dim>
+  bool Assembler<dim>::jacobian(const Vector<double>            &u,
+                                const AffineConstraints<double> &constraints,
+                                SparseMatrix<double>            &K,
+                                const Vector<double>            *g,
+                                Vector<double>                  *b) const
+  {
+    K = 0;
+    if (b)
+      b->reinit(discretisation.dof_handler.n_dofs());
+    bool ok = true;
+    WorkStream::run(
+      discretisation.dof_handler.begin_active(),
+      discretisation.dof_handler.end(),
+      [&](const auto &cell, Scratch<dim> &scratch, Copy &copy) {
+        assemble_cell(cell, discretisation, material, effects, u, true, scratch, copy);
+        copy.has_g = false;
+        if (g && b)
+          {
+            cell->get_dof_values(*g, copy.g);
+            copy.has_g = copy.g.linfty_norm() > 0;
+            if (copy.has_g)
+              {
+                copy.K.vmult(copy.b, copy.g);
+                copy.b *= -1.;
+              }
+          }
+      },
+      [&](const Copy &copy) {
+        ok = ok && copy.ok;
+        constraints.distribute_local_to_global(copy.K, copy.dofs, K);
+        if (copy.has_g)
+          constraints.distribute_local_to_global(copy.b, copy.dofs, *b);
+      },
+      Scratch<dim>(discretisation.fe,
+                   discretisation.cell_quadrature,
+                   discretisation.pad_quadrature,
+                   update_gradients | update_JxW_values),
+      Copy(discretisation.fe.n_dofs_per_cell()));
+    return ok;
+  }
+
+  template <int dim>
+  double Assembler<dim>::internal_energy(const Vector<double> &u) const
+  {
+    FEValues<dim> fv(discretisation.fe,
+                     discretisation.cell_quadrature,
+                     update_gradients | update_JxW_values);
+    const FEValuesExtractors::Vector displacement(0);
+    std::vector<Tensor<2, dim>>      grad_u(discretisation.cell_quadrature.size());
+    double                           energy = 0;
+    for (const auto &cell : discretisation.dof_handler.active_cell_iterators())
+      {
+        fv.reinit(cell);
+        fv[displacement].get_function_gradients(u, grad_u);
+        for (const unsigned int q : fv.quadrature_point_indices())
+          energy += material.energy(unit_symmetric_tensor<dim>() + grad_u[q]) * fv.JxW(q);
+      }
+    return energy;
+  }
+
+  template <int dim>
+  std::vector<Point<dim>> Assembler<dim>::pad_positions(const Vector<double> &u) const
+  {
+    const auto             &pad = discretisation.pad;
+    std::vector<Point<dim>> x(pad.size());
+    FEFaceValues<dim>       fa(discretisation.fe, discretisation.pad_quadrature, update_values);
+    const FEValuesExtractors::Vector displacement(0);
+    std::vector<Tensor<1, dim>>      u_face(discretisation.pad_quadrature.size());
+    for (const auto &cell : discretisation.dof_handler.active_cell_iterators())
+      {
+        const unsigned int first = pad.first_point_of_cell[cell->active_cell_index()];
+        if (first == numbers::invalid_unsigned_int)
+          continue;
+        for (const auto f : cell->face_indices())
+          if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == BoundaryId::pad)
+            {
+              fa.reinit(cell, f);
+              fa[displacement].get_function_values(u, u_face);
+              for (const unsigned int q : fa.quadrature_point_indices())
+                x[first + q] = pad.X[first + q] + u_face[q];
+            }
+      }
+    return x;
+  }
+
+  template class Assembler<2>;
+} // namespace spatula

@@ -1,0 +1,101 @@
+#include <deal.II/base/multithread_info.h>
+
+#include <spatula/parameters.h>
+#include <spatula/peeling_problem.h>
+
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+  const char *usage =
+    "usage: spatula [--set \"Subsection/Entry=value\"]... [--threads N] SCENE.prm\n"
+    "       spatula --print-parameters\n"
+    "\n"
+    "Runs one peeling scene. Every entry not in SCENE.prm keeps its default,\n"
+    "the reference study (Gouravaraju, Sauer & Gautam 2021); --set overrides\n"
+    "entries after the file is read. Exit status: 0 run complete, 1 the run\n"
+    "failed numerically, 2 bad input.\n";
+}
+
+int main(int argc, char **argv)
+{
+  std::string              scene;
+  std::vector<std::string> overrides;
+  unsigned int             threads = 0;
+
+  for (int i = 1; i < argc; ++i)
+    {
+      const std::string arg = argv[i];
+      if (arg == "--print-parameters")
+        {
+          spatula::print_parameters(std::cout);
+          return 0;
+        }
+      else if (arg == "--help" || arg == "-h")
+        {
+          std::cout << usage;
+          return 0;
+        }
+      else if (arg == "--set" && i + 1 < argc)
+        overrides.emplace_back(argv[++i]);
+      else if (arg == "--threads" && i + 1 < argc)
+        {
+          const std::string n = argv[++i];
+          if (n.empty() || n.find_first_not_of("0123456789") != std::string::npos ||
+              std::stoul(n) == 0)
+            {
+              std::cerr << "spatula: error: --threads '" << n
+                        << "'; allowed: an integer >= 1\n";
+              return 2;
+            }
+          threads = std::stoul(n);
+        }
+      else if (!arg.empty() && arg[0] == '-')
+        {
+          std::cerr << "spatula: error: unknown option '" << arg << "'\n" << usage;
+          return 2;
+        }
+      else if (scene.empty())
+        scene = arg;
+      else
+        {
+          std::cerr << "spatula: error: more than one scene file ('" << scene << "', '"
+                    << arg << "')\n";
+          return 2;
+        }
+    }
+  if (scene.empty())
+    {
+      std::cerr << "spatula: error: no scene file given\n" << usage;
+      return 2;
+    }
+
+  spatula::AllParameters prm;
+  try
+    {
+      prm = spatula::AllParameters::read(scene, overrides);
+    }
+  catch (const spatula::InputError &e)
+    {
+      std::cerr << "spatula: error: " << e.what() << std::endl;
+      return 2;
+    }
+
+  if (threads > 0)
+    dealii::MultithreadInfo::set_thread_limit(threads);
+
+  try
+    {
+      spatula::PeelingProblem<2> problem(prm);
+      const auto                 summary = problem.run();
+      return summary.status == "failed" ? 1 : 0;
+    }
+  catch (const std::exception &e)
+    {
+      std::cerr << "spatula: error: " << e.what() << std::endl;
+      return 1;
+    }
+}

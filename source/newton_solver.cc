@@ -1,0 +1,163 @@
+#include <deal.II/sundials/kinsol.h>
+
+#include <spatula/newton_solver.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include <fcntl.h>
+#include <unistd.h>
+#include <exception>
+
+namespace spatula
+{
+  using namespace dealii;
+
+  namespace
+  {
+    /// Points file descriptor 2 at /dev/null for its lifetime.
+    class QuietStderr
+    {
+    public:
+      QuietStderr()
+      {
+        std::fflush(stderr);
+        saved = dup(2);
+        const int null = open("/dev/null", O_WRONLY);
+        if (saved >= 0 && null >= 0)
+          dup2(null, 2);
+        if (null >= 0)
+          close(null);
+      }
+      ~QuietStderr()
+      {
+        std::fflush(stderr);
+        if (saved >= 0)
+          {
+            dup2(saved, 2);
+            close(saved);
+          }
+      }
+
+    private:
+      int saved = -1;
+    };
+  } // namespace
+
+  NewtonSolver::NewtonSolver(const Parameters::Solver &prm)
+    : prm(prm)
+  {}
+
+  NewtonSolver::Result NewtonSolver::solve(const System &system,
+                                           Vector<double> &u,
+                                           const unsigned int max_iterations,
+                                           const bool stagnation) const
+  {
+    using KINSOLType = SUNDIALS::KINSOL<Vector<double>>;
+    KINSOLType::AdditionalData data(prm.strategy == Parameters::Strategy::linesearch ?
+                                      KINSOLType::AdditionalData::linesearch :
+                                      KINSOLType::AdditionalData::newton,
+                                    max_iterations > 0 ? max_iterations :
+                                                         prm.max_newton_iterations,
+                                    prm.residual_tolerance,
+                                    prm.step_tolerance);
+    // Full Newton: a fresh Jacobian every iteration.
+    data.maximum_setup_calls = 1;
+    KINSOLType kinsol(data);
+
+    Result result;
+    double first_norm = -1.;
+    bool   diverged   = false;
+
+    kinsol.reinit_vector = [&](Vector<double> &v) { v.reinit(u.size()); };
+
+    // Exceptions must not unwind through KINSOL's C code.
+    kinsol.residual = [&](const Vector<double> &src, Vector<double> &dst) -> int {
+      try
+        {
+          if (diverged)
+            return -1;
+          if (!system.residual(src, dst))
+            return 1;
+          const double norm = dst.linfty_norm();
+          if (!std::isfinite(norm))
+            return 1;
+          if (first_norm < 0)
+            first_norm = norm;
+          else if (norm > prm.divergence_factor * std::max(first_norm, prm.residual_tolerance) ||
+                   (stagnation && result.jacobian_setups >= prm.stagnation_iterations &&
+                    norm > first_norm))
+            {
+              diverged = true;
+              return -1;
+            }
+          return 0;
+        }
+      catch (...)
+        {
+          return -1;
+        }
+    };
+
+    kinsol.setup_jacobian = [&](const Vector<double> &current_u,
+                                const Vector<double> &current_f) -> int {
+      try
+        {
+          result.residual_history.push_back(current_f.linfty_norm());
+          ++result.jacobian_setups;
+          return system.setup_jacobian(current_u) ? 0 : 1;
+        }
+      catch (...)
+        {
+          return -1;
+        }
+    };
+
+    kinsol.solve_with_jacobian =
+      [&](const Vector<double> &rhs, Vector<double> &dst, const double) -> int {
+      try
+        {
+          dst = rhs;
+          system.solve_jacobian(dst);
+          return std::isfinite(dst.linfty_norm()) ? 0 : 1;
+        }
+      catch (...)
+        {
+          return -1;
+        }
+    };
+
+    // KINSOL reports every failed solve on stderr; failures are expected
+    // here (the step is cut and retried), so its own report is silenced and
+    // the verdict below is what counts.
+    {
+      const QuietStderr quiet;
+      try
+        {
+          result.iterations = kinsol.solve(u);
+        }
+      catch (const std::exception &e)
+        {
+          result.message = e.what();
+        }
+    }
+
+    // The verdict is ours, not KINSOL's.
+    Vector<double> F(u.size());
+    if (!system.residual(u, F))
+      {
+        result.converged = false;
+        result.residual_norm = std::numeric_limits<double>::infinity();
+        if (result.message.empty())
+          result.message = "the last iterate is inadmissible";
+        return result;
+      }
+    result.residual_norm = F.linfty_norm();
+    result.residual_history.push_back(result.residual_norm);
+    result.converged =
+      std::isfinite(result.residual_norm) && result.residual_norm <= prm.residual_tolerance;
+    if (!result.converged && result.message.empty())
+      result.message = diverged ? "diverged" : "no convergence";
+    return result;
+  }
+} // namespace spatula

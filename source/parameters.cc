@@ -1,0 +1,831 @@
+#include <spatula/parameters.h>
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace spatula
+{
+  using dealii::ParameterHandler;
+  using dealii::Patterns::Bool;
+  using dealii::Patterns::Double;
+  using dealii::Patterns::Integer;
+  using dealii::Patterns::Selection;
+
+  namespace
+  {
+    /// Collapse deal.II's multi-line exception text into one line.
+    std::string one_line(const std::string &text)
+    {
+      std::string out;
+      bool        space = false;
+      for (const char c : text)
+        if (std::isspace(static_cast<unsigned char>(c)))
+          space = true;
+        else
+          {
+            if (space && !out.empty())
+              out += ' ';
+            out += c;
+            space = false;
+          }
+      return out;
+    }
+
+    std::string format_number(const double x)
+    {
+      std::ostringstream s;
+      s << x;
+      return s.str();
+    }
+
+    /// Range checks that patterns cannot express (strict bounds, relations).
+    void require(const bool         ok,
+                 const std::string &entry,
+                 const double       value,
+                 const std::string &allowed)
+    {
+      if (!ok)
+        throw InputError("entry '" + entry + "' = " + format_number(value) +
+                         " is out of range; allowed: " + allowed);
+    }
+
+    /// A deal.II pattern description in words.
+    std::string describe_pattern(const std::string &pattern)
+    {
+      std::smatch m;
+      if (std::regex_search(pattern, m, std::regex(R"(\[Selection ([^\]]*)\])")))
+        {
+          std::string options = m[1];
+          while (!options.empty() && options.back() == ' ')
+            options.pop_back();
+          return "one of " + std::regex_replace(options, std::regex(R"(\|)"), ", ");
+        }
+      if (pattern.find("[Bool") != std::string::npos)
+        return "true or false";
+      if (std::regex_search(pattern, m, std::regex(R"(\[Integer range (\S+)\.\.\.(\S+))")))
+        return "an integer in [" + std::string(m[1]) + ", " +
+               (std::string(m[2]) == "2147483647" ? std::string("inf") :
+                                                     std::string(m[2])) +
+               "]";
+      if (std::regex_search(pattern, m, std::regex(R"(\[Double (\S+)\.\.\.(\S+))")))
+        {
+          const std::string lo = m[1], hi = m[2];
+          if (lo == "-MAX_DOUBLE" && hi == "MAX_DOUBLE")
+            return "a floating point number";
+          return "a number in [" + (lo == "-MAX_DOUBLE" ? "-inf" : lo) + ", " +
+                 (hi == "MAX_DOUBLE" ? "inf" : hi) + "]";
+        }
+      return pattern;
+    }
+
+    /// The "subsection/.../entry" that a line of a .prm file sets.
+    std::string entry_at_line(const std::string &filename,
+                              const unsigned int line_number)
+    {
+      std::ifstream            in(filename);
+      std::vector<std::string> path;
+      std::string              line;
+      const std::regex         sub(R"(^\s*subsection\s+(.*?)\s*$)");
+      const std::regex         end(R"(^\s*end\s*$)");
+      const std::regex         set(R"(^\s*set\s+(.*?)\s*=)");
+      for (unsigned int n = 1; std::getline(in, line); ++n)
+        {
+          line = line.substr(0, line.find('#'));
+          std::smatch m;
+          if (std::regex_search(line, m, sub))
+            path.push_back(m[1]);
+          else if (std::regex_search(line, end) && !path.empty())
+            path.pop_back();
+          else if (n == line_number && std::regex_search(line, m, set))
+            {
+              std::string full;
+              for (const auto &p : path)
+                full += p + "/";
+              return full + std::string(m[1]);
+            }
+        }
+      return "";
+    }
+
+    /// Turn a deal.II parser exception into one line naming entry and values.
+    std::string explain_parse_error(const std::string &message,
+                                    const std::string &filename)
+    {
+      const std::string text = one_line(message);
+      std::smatch       m;
+      if (std::regex_search(
+            text,
+            m,
+            std::regex(
+              R"(Line <(\d+)> of file <[^>]*>: The entry value <?\s*(.*?)\s*>? for the entry named <?\s*(.*?)\s*>? does not match the given pattern:? <?\s*(.*?)>?\s*$)")))
+        {
+          const unsigned int line  = std::stoul(m[1]);
+          std::string        entry = entry_at_line(filename, line);
+          if (entry.empty())
+            entry = m[3];
+          return filename + ":" + std::string(m[1]) + ": entry '" + entry +
+                 "' has the value '" + std::string(m[2]) +
+                 "'; allowed: " + describe_pattern(m[4]);
+        }
+      if (std::regex_search(text,
+                            m,
+                            std::regex(R"(Line <(\d+)> of file <[^>]*>:? (.*)$)")))
+        return filename + ":" + std::string(m[1]) + ": " + std::string(m[2]);
+      return filename + ": " + text;
+    }
+
+    void set_override(ParameterHandler &prm, const std::string &assignment)
+    {
+      const auto eq = assignment.find('=');
+      if (eq == std::string::npos)
+        throw InputError("--set '" + assignment +
+                         "': expected \"Subsection/Entry=value\"");
+      const std::string path  = assignment.substr(0, eq);
+      const std::string value = assignment.substr(eq + 1);
+      const auto        slash = path.rfind('/');
+      const std::string entry =
+        slash == std::string::npos ? path : path.substr(slash + 1);
+
+      std::vector<std::string> sections;
+      if (slash != std::string::npos)
+        {
+          std::istringstream s(path.substr(0, slash));
+          for (std::string part; std::getline(s, part, '/');)
+            sections.push_back(part);
+        }
+
+      unsigned int entered = 0;
+      try
+        {
+          for (const auto &s : sections)
+            {
+              prm.enter_subsection(s);
+              ++entered;
+            }
+          // enter_subsection() creates missing subsections silently, so an
+          // unknown path shows up only as an undeclared entry.
+          prm.set(entry, value);
+        }
+      catch (const dealii::ExceptionBase &e)
+        {
+          std::ostringstream info;
+          e.print_info(info);
+          for (; entered > 0; --entered)
+            prm.leave_subsection();
+          const std::string text = info.str();
+          if (text.find("does not match the given pattern") != std::string::npos)
+            {
+              std::smatch m;
+              std::regex_search(text, m, std::regex(R"(pattern <(.*)>)"));
+              throw InputError("--set: entry '" + path + "' has the value '" +
+                               value + "'; allowed: " + describe_pattern(m[1]));
+            }
+          throw InputError("--set: there is no entry '" + path +
+                           "' (see spatula --print-parameters)");
+        }
+      for (; entered > 0; --entered)
+        prm.leave_subsection();
+    }
+  } // namespace
+
+  namespace Parameters
+  {
+    void Geometry::declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Geometry");
+      prm.declare_entry("Length",
+                        "200",
+                        Double(),
+                        "Length L of the strip in nm (> 0). The strip occupies "
+                        "0 <= X <= L, d_eq <= Y <= d_eq + Height.");
+      prm.declare_entry("Height",
+                        "10",
+                        Double(),
+                        "Thickness h of the strip in nm (> 0).");
+      prm.declare_entry(
+        "Pad fraction",
+        "0.75",
+        Double(),
+        "Fraction of the bottom face, from the left end P, that is the "
+        "adhesive pad PQ; the rest QR is the shaft. In (0, 1]. Q must fall "
+        "on a mesh vertex.");
+      prm.declare_entry(
+        "Width",
+        "330.16",
+        Double(),
+        "Out-of-plane width w_pad in nm (> 0). Reported forces and energies "
+        "are the per-depth values times this width; the default makes the "
+        "pad area 150 nm x 330.16 nm = 49 524 nm^2.");
+      prm.leave_subsection();
+    }
+
+    void Geometry::parse(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Geometry");
+      length       = prm.get_double("Length");
+      height       = prm.get_double("Height");
+      pad_fraction = prm.get_double("Pad fraction");
+      width        = prm.get_double("Width");
+      prm.leave_subsection();
+      require(length > 0, "Geometry/Length", length, "a length > 0 nm");
+      require(height > 0, "Geometry/Height", height, "a thickness > 0 nm");
+      require(pad_fraction > 0 && pad_fraction <= 1,
+              "Geometry/Pad fraction",
+              pad_fraction,
+              "a fraction in (0, 1]");
+      require(width > 0, "Geometry/Width", width, "a width > 0 nm");
+    }
+
+    void Material::declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Material");
+      prm.declare_entry("Young's modulus",
+                        "2",
+                        Double(),
+                        "Young's modulus E in GPa (> 0) of the compressible "
+                        "neo-Hookean bulk (plane strain).");
+      prm.declare_entry("Poisson's ratio",
+                        "0.2",
+                        Double(),
+                        "Poisson's ratio nu, in (-1, 0.5). Lame constants: "
+                        "mu = E/(2(1+nu)), lambda = 2 mu nu/(1-2nu).");
+      prm.leave_subsection();
+    }
+
+    void Material::parse(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Material");
+      youngs_modulus = prm.get_double("Young's modulus");
+      poisson_ratio  = prm.get_double("Poisson's ratio");
+      prm.leave_subsection();
+      require(youngs_modulus > 0,
+              "Material/Young's modulus",
+              youngs_modulus,
+              "a modulus > 0 GPa");
+      require(poisson_ratio > -1 && poisson_ratio < 0.5,
+              "Material/Poisson's ratio",
+              poisson_ratio,
+              "a ratio in (-1, 0.5)");
+    }
+
+    void Adhesion::declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Adhesion");
+      prm.declare_entry("Enabled",
+                        "true",
+                        Bool(),
+                        "Whether the pad feels the coarse-grained Lennard-Jones "
+                        "adhesion of the substrate (Sauer & Li). Off: the term "
+                        "is neither allocated nor assembled.");
+      prm.declare_entry("Hamaker constant",
+                        "0.1",
+                        Double(),
+                        "Hamaker constant A_H in aJ (1e-18 J), > 0. The "
+                        "reference value 1e-19 J is 0.1 aJ.");
+      prm.declare_entry("d0",
+                        "0.4",
+                        Double(),
+                        "Length scale d0 of the Lennard-Jones law in nm (> 0); "
+                        "the equilibrium gap is d_eq = 15^(-1/6) d0.");
+      prm.leave_subsection();
+    }
+
+    void Adhesion::parse(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Adhesion");
+      enabled = prm.get_bool("Enabled");
+      hamaker = prm.get_double("Hamaker constant");
+      d0      = prm.get_double("d0");
+      prm.leave_subsection();
+      require(hamaker > 0, "Adhesion/Hamaker constant", hamaker, "a value > 0 aJ");
+      require(d0 > 0, "Adhesion/d0", d0, "a length > 0 nm");
+    }
+
+    void Friction::declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Friction");
+      prm.declare_entry("Enabled",
+                        "true",
+                        Bool(),
+                        "Whether the pad feels adhesive friction (Model EA of "
+                        "Mergel et al. 2019). Needs Adhesion/Enabled = true, "
+                        "since the sliding threshold is set by the adhesion "
+                        "traction. Off: no friction history is allocated.");
+      prm.declare_entry("Coefficient",
+                        "0.3",
+                        Double(),
+                        "Friction coefficient mu_s (>= 0) of the sliding "
+                        "threshold T_sl = mu_s [T_n(d) - T_n(d_cut)].");
+      prm.declare_entry(
+        "s_cut",
+        "1.0",
+        Double(),
+        "Position of the friction cut-off between d_eq (0) and d_max (1): "
+        "d_cut = s_cut d_max + (1 - s_cut) d_eq. In [0, 1]. The choice 1 is "
+        "the program's default; 0.5 is the main alternative.");
+      prm.declare_entry("Penalty",
+                        "200",
+                        Double(),
+                        "Penalty stiffness eps_t of the regularised sticking "
+                        "constraint in GPa/nm (> 0); 100 E / 1 nm by default. "
+                        "Results must not depend on it.");
+      prm.leave_subsection();
+    }
+
+    void Friction::parse(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Friction");
+      enabled     = prm.get_bool("Enabled");
+      coefficient = prm.get_double("Coefficient");
+      s_cut       = prm.get_double("s_cut");
+      penalty     = prm.get_double("Penalty");
+      prm.leave_subsection();
+      require(coefficient >= 0,
+              "Friction/Coefficient",
+              coefficient,
+              "a coefficient >= 0");
+      require(s_cut >= 0 && s_cut <= 1, "Friction/s_cut", s_cut, "a value in [0, 1]");
+      require(penalty > 0, "Friction/Penalty", penalty, "a stiffness > 0 GPa/nm");
+    }
+
+    double Loading::pull_angle() const
+    {
+      return type == LoadingType::III ? shaft_angle : peeling_angle;
+    }
+
+    double Loading::rotation_angle() const
+    {
+      return type == LoadingType::I ? 0. : shaft_angle;
+    }
+
+    void Loading::declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Loading");
+      prm.declare_entry(
+        "Type",
+        "I",
+        Selection("I|II|III"),
+        "Loading type. I: pull RS at the peeling angle. II: rotate RS by the "
+        "shaft angle, then pull at the peeling angle (90 in the study). "
+        "III: rotate RS by the shaft angle, then pull along the rotated "
+        "shaft (peeling angle = shaft angle).");
+      prm.declare_entry("Peeling angle",
+                        "90",
+                        Double(),
+                        "Angle theta_p of the pull in degrees, in [0, 180], "
+                        "from +x (towards the shaft end) to +y. Types I and II.");
+      prm.declare_entry("Shaft angle",
+                        "0",
+                        Double(),
+                        "Rigid counter-clockwise rotation theta_sh of RS in "
+                        "degrees, in [0, 180], applied before the pull. Types "
+                        "II and III; must be 0 for Type I.");
+      prm.declare_entry("Rotation centre",
+                        "midpoint",
+                        Selection("midpoint|R"),
+                        "Point about which RS is rotated: the midpoint of RS "
+                        "(default) or the corner R.");
+      prm.declare_entry("Maximum displacement",
+                        "1000",
+                        Double(),
+                        "Largest pull displacement ubar of RS in nm (> 0). "
+                        "Generous by default: a run should end on detachment.");
+      prm.leave_subsection();
+    }
+
+    void Loading::parse(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Loading");
+      const std::string t = prm.get("Type");
+      type = t == "I" ? LoadingType::I :
+             t == "II" ? LoadingType::II : LoadingType::III;
+      peeling_angle        = prm.get_double("Peeling angle");
+      shaft_angle          = prm.get_double("Shaft angle");
+      rotation_centre      = prm.get("Rotation centre") == "R" ?
+                               RotationCentre::corner_R :
+                               RotationCentre::midpoint;
+      maximum_displacement = prm.get_double("Maximum displacement");
+      prm.leave_subsection();
+      require(peeling_angle >= 0 && peeling_angle <= 180,
+              "Loading/Peeling angle",
+              peeling_angle,
+              "an angle in [0, 180] degrees");
+      require(shaft_angle >= 0 && shaft_angle <= 180,
+              "Loading/Shaft angle",
+              shaft_angle,
+              "an angle in [0, 180] degrees");
+      require(type != LoadingType::I || shaft_angle == 0,
+              "Loading/Shaft angle",
+              shaft_angle,
+              "0 for Loading/Type = I (use Type II or III to rotate the shaft)");
+      require(type != LoadingType::III || peeling_angle == 90 ||
+                peeling_angle == shaft_angle,
+              "Loading/Peeling angle",
+              peeling_angle,
+              "left at its default for Loading/Type = III, which pulls along "
+              "the shaft (set Loading/Shaft angle)");
+      require(maximum_displacement > 0,
+              "Loading/Maximum displacement",
+              maximum_displacement,
+              "a displacement > 0 nm");
+    }
+
+    void StepControl::declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Step control");
+      prm.declare_entry("Initial step",
+                        "0.25",
+                        Double(),
+                        "First increment of the pull displacement in nm (> 0).");
+      prm.declare_entry(
+        "Minimum step",
+        "1e-4",
+        Double(),
+        "Smallest increment in nm (> 0). The snap-off point d is bracketed "
+        "by cutting the step down to this size.");
+      prm.declare_entry("Maximum step",
+                        "2",
+                        Double(),
+                        "Largest increment in nm (>= Minimum step).");
+      prm.declare_entry("Growth factor",
+                        "1.5",
+                        Double(),
+                        "Factor (>= 1) by which the step grows after an easy "
+                        "step (at most 'Easy iterations' Newton iterations).");
+      prm.declare_entry("Cut factor",
+                        "0.5",
+                        Double(),
+                        "Factor in (0, 1) by which a failed step is cut before "
+                        "it is retried from the last converged state.");
+      prm.declare_entry("Easy iterations",
+                        "4",
+                        Integer(0),
+                        "A converged step with at most this many Newton "
+                        "iterations lets the next step grow.");
+      prm.declare_entry("Rotation step",
+                        "1",
+                        Double(),
+                        "Initial increment of the shaft rotation in degrees "
+                        "(> 0); it adapts like the pull increment.");
+      prm.declare_entry(
+        "Jump step",
+        "1e-2",
+        Double(),
+        "When a step this small (nm) still fails, the stepper tries to pass "
+        "the instability by continuation. If that ends attached, it was an "
+        "intermediate jump; if it ends detached, the step is cut on down to "
+        "'Minimum step' to bracket d. Between Minimum step and Initial step.");
+      prm.declare_entry(
+        "Jump energy",
+        "1e-3",
+        Double(),
+        "A converged step counts as a jump over an instability when it releases "
+        "more than this fraction (> 0) of |Pi_a0|: the external work of the "
+        "step minus the change of stored energy and the friction dissipation. "
+        "Such a step is cut like a failed one, so that no instability is "
+        "stepped over unrecorded.");
+      prm.leave_subsection();
+    }
+
+    void StepControl::parse(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Step control");
+      initial_step    = prm.get_double("Initial step");
+      minimum_step    = prm.get_double("Minimum step");
+      maximum_step    = prm.get_double("Maximum step");
+      growth_factor   = prm.get_double("Growth factor");
+      cut_factor      = prm.get_double("Cut factor");
+      easy_iterations = prm.get_integer("Easy iterations");
+      rotation_step   = prm.get_double("Rotation step");
+      jump_step       = prm.get_double("Jump step");
+      jump_energy     = prm.get_double("Jump energy");
+      prm.leave_subsection();
+      require(initial_step > 0,
+              "Step control/Initial step",
+              initial_step,
+              "an increment > 0 nm");
+      require(minimum_step > 0 && minimum_step <= initial_step,
+              "Step control/Minimum step",
+              minimum_step,
+              "an increment in (0, Initial step]");
+      require(maximum_step >= initial_step,
+              "Step control/Maximum step",
+              maximum_step,
+              "an increment >= Initial step");
+      require(growth_factor >= 1,
+              "Step control/Growth factor",
+              growth_factor,
+              "a factor >= 1");
+      require(cut_factor > 0 && cut_factor < 1,
+              "Step control/Cut factor",
+              cut_factor,
+              "a factor in (0, 1)");
+      require(rotation_step > 0,
+              "Step control/Rotation step",
+              rotation_step,
+              "an increment > 0 degrees");
+      require(jump_energy > 0,
+              "Step control/Jump energy",
+              jump_energy,
+              "a fraction > 0");
+      require(jump_step >= minimum_step && jump_step <= initial_step,
+              "Step control/Jump step",
+              jump_step,
+              "an increment in [Minimum step, Initial step]");
+    }
+
+    void Mesh::declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Mesh");
+      prm.declare_entry("Cells along length",
+                        "240",
+                        Integer(1),
+                        "Number of cells along the strip (>= 1). Q must be a "
+                        "vertex: Pad fraction x this number must be an integer.");
+      prm.declare_entry("Cells through height",
+                        "12",
+                        Integer(1),
+                        "Number of cells through the thickness (>= 1).");
+      prm.declare_entry("Polynomial degree",
+                        "2",
+                        Integer(1),
+                        "Degree p of the FE_Q displacement elements (>= 1).");
+      prm.declare_entry(
+        "Pad quadrature points",
+        "6",
+        Integer(1),
+        "Gauss points per pad face for the contact terms (>= 1). The "
+        "adhesion traction is steep, so the pad needs more than the bulk.");
+      prm.declare_entry("Adaptive refinement",
+                        "false",
+                        Bool(),
+                        "Refine near the peel front as it moves.");
+      prm.leave_subsection();
+    }
+
+    void Mesh::parse(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Mesh");
+      cells_along_length    = prm.get_integer("Cells along length");
+      cells_through_height  = prm.get_integer("Cells through height");
+      polynomial_degree     = prm.get_integer("Polynomial degree");
+      pad_quadrature_points = prm.get_integer("Pad quadrature points");
+      adaptive_refinement   = prm.get_bool("Adaptive refinement");
+      prm.leave_subsection();
+    }
+
+    void Solver::declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Solver");
+      prm.declare_entry("Solution strategy",
+                        "newton",
+                        Selection("newton|linesearch"),
+                        "KINSOL strategy: full Newton, or Newton with a "
+                        "line search.");
+      prm.declare_entry("Maximum Newton iterations",
+                        "25",
+                        Integer(1),
+                        "Newton iterations per load step (>= 1) before the "
+                        "step counts as failed and is cut.");
+      prm.declare_entry(
+        "Residual tolerance",
+        "1e-9",
+        Double(),
+        "Convergence: max-norm of the nodal residual per unit depth, in "
+        "nN/nm (> 0). For scale: the work of adhesion is 0.03 nN/nm.");
+      prm.declare_entry("Step tolerance",
+                        "1e-12",
+                        Double(),
+                        "KINSOL's scaled step tolerance in nm (> 0); keep it "
+                        "far below the residual tolerance.");
+      prm.declare_entry(
+        "Divergence factor",
+        "1e6",
+        Double(),
+        "A Newton solve is abandoned when its residual grows by this factor "
+        "(> 1) over the first residual of the step.");
+      prm.declare_entry(
+        "Stagnation iterations",
+        "6",
+        Integer(1),
+        "A Newton solve that has taken this many iterations (>= 1) and whose "
+        "residual is still above its first one is abandoned; the step is cut.");
+      prm.leave_subsection();
+    }
+
+    void Solver::parse(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Solver");
+      strategy = prm.get("Solution strategy") == "linesearch" ? Strategy::linesearch :
+                                                                Strategy::newton;
+      max_newton_iterations = prm.get_integer("Maximum Newton iterations");
+      residual_tolerance    = prm.get_double("Residual tolerance");
+      step_tolerance        = prm.get_double("Step tolerance");
+      divergence_factor     = prm.get_double("Divergence factor");
+      stagnation_iterations = prm.get_integer("Stagnation iterations");
+      prm.leave_subsection();
+      require(residual_tolerance > 0,
+              "Solver/Residual tolerance",
+              residual_tolerance,
+              "a tolerance > 0 nN/nm");
+      require(step_tolerance > 0,
+              "Solver/Step tolerance",
+              step_tolerance,
+              "a tolerance > 0 nm");
+      require(divergence_factor > 1,
+              "Solver/Divergence factor",
+              divergence_factor,
+              "a factor > 1");
+    }
+
+    void Continuation::declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Continuation");
+      prm.declare_entry(
+        "Enabled",
+        "true",
+        Bool(),
+        "Pass instabilities by pseudo-transient continuation: implicit "
+        "pseudo-time steps with an artificial viscosity driven to zero. Off: "
+        "the run ends at the first instability.");
+      prm.declare_entry(
+        "Initial viscosity",
+        "1e-2",
+        Double(),
+        "Artificial viscosity of the first pseudo-time step, relative to the "
+        "diagonal of the stiffness matrix (> 0).");
+      prm.declare_entry("Reduction",
+                        "0.5",
+                        Double(),
+                        "Factor in (0, 1) by which the viscosity falls after "
+                        "an easy pseudo-time step.");
+      prm.declare_entry("Maximum pseudo steps",
+                        "400",
+                        Integer(1),
+                        "Pseudo-time steps allowed for one jump (>= 1).");
+      prm.declare_entry(
+        "Detached fraction",
+        "0.01",
+        Double(),
+        "The strip counts as detached when |Pi_a| falls below this fraction "
+        "of the initial adhesion energy |Pi_a0|. In (0, 1).");
+      prm.leave_subsection();
+    }
+
+    void Continuation::parse(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Continuation");
+      enabled           = prm.get_bool("Enabled");
+      initial_viscosity = prm.get_double("Initial viscosity");
+      reduction         = prm.get_double("Reduction");
+      max_pseudo_steps  = prm.get_integer("Maximum pseudo steps");
+      detached_fraction = prm.get_double("Detached fraction");
+      prm.leave_subsection();
+      require(initial_viscosity > 0,
+              "Continuation/Initial viscosity",
+              initial_viscosity,
+              "a value > 0");
+      require(reduction > 0 && reduction < 1,
+              "Continuation/Reduction",
+              reduction,
+              "a factor in (0, 1)");
+      require(detached_fraction > 0 && detached_fraction < 1,
+              "Continuation/Detached fraction",
+              detached_fraction,
+              "a fraction in (0, 1)");
+    }
+
+    void Output::declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Output");
+      prm.declare_entry("Directory",
+                        "output",
+                        dealii::Patterns::Anything(),
+                        "Directory for history.csv, summary.json and the "
+                        "VTU/PVD files; created if missing. Relative paths "
+                        "are relative to the working directory.");
+      prm.declare_entry("VTU interval",
+                        "0",
+                        Integer(0),
+                        "Write solution-NNNNN.vtu (bulk) and pad-NNNNN.vtu "
+                        "(contact) every this many converged steps, plus the "
+                        "events; 0 = no VTU output.");
+      prm.declare_entry("Verbose",
+                        "true",
+                        Bool(),
+                        "Print one progress line per converged step.");
+      prm.declare_entry("Timings",
+                        "true",
+                        Bool(),
+                        "Print wall times at the end of a run (tests switch "
+                        "this off to compare output).");
+      prm.leave_subsection();
+    }
+
+    void Output::parse(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Output");
+      directory    = prm.get("Directory");
+      vtu_interval = prm.get_integer("VTU interval");
+      verbose      = prm.get_bool("Verbose");
+      timings      = prm.get_bool("Timings");
+      prm.leave_subsection();
+      if (directory.empty())
+        throw InputError("entry 'Output/Directory' is empty; allowed: a "
+                         "directory path");
+    }
+  } // namespace Parameters
+
+  void AllParameters::declare(ParameterHandler &prm)
+  {
+    Parameters::Geometry::declare(prm);
+    Parameters::Material::declare(prm);
+    Parameters::Adhesion::declare(prm);
+    Parameters::Friction::declare(prm);
+    Parameters::Loading::declare(prm);
+    Parameters::StepControl::declare(prm);
+    Parameters::Mesh::declare(prm);
+    Parameters::Solver::declare(prm);
+    Parameters::Continuation::declare(prm);
+    Parameters::Output::declare(prm);
+  }
+
+  void AllParameters::parse(ParameterHandler &prm)
+  {
+    geometry.parse(prm);
+    material.parse(prm);
+    adhesion.parse(prm);
+    friction.parse(prm);
+    loading.parse(prm);
+    step_control.parse(prm);
+    mesh.parse(prm);
+    solver.parse(prm);
+    continuation.parse(prm);
+    output.parse(prm);
+
+    const double q_cells = geometry.pad_fraction * mesh.cells_along_length;
+    if (std::abs(q_cells - std::round(q_cells)) > 1e-8 * q_cells)
+      throw InputError(
+        "entry 'Mesh/Cells along length' = " +
+        std::to_string(mesh.cells_along_length) +
+        " puts Q between mesh vertices; allowed: a number of cells n with "
+        "n x Geometry/Pad fraction (" +
+        format_number(geometry.pad_fraction) + ") an integer");
+    if (friction.enabled && !adhesion.enabled)
+      throw InputError("entry 'Friction/Enabled' = true needs "
+                       "'Adhesion/Enabled' = true (Model EA's sliding threshold "
+                       "is set by the adhesion traction); allowed: false");
+
+    std::ostringstream s;
+    prm.print_parameters(s, ParameterHandler::ShortJSON);
+    json = s.str();
+  }
+
+  AllParameters AllParameters::defaults()
+  {
+    return read("");
+  }
+
+  AllParameters AllParameters::read(const std::string              &filename,
+                                    const std::vector<std::string> &overrides)
+  {
+    ParameterHandler prm;
+    declare(prm);
+    if (!filename.empty())
+      {
+        std::ifstream in(filename);
+        if (!in)
+          throw InputError("cannot open the scene file '" + filename +
+                           "' (missing or unreadable)");
+        try
+          {
+            prm.parse_input(filename, "", false, true);
+          }
+        catch (const dealii::ExceptionBase &e)
+          {
+            std::ostringstream info;
+            e.print_info(info);
+            throw InputError(explain_parse_error(info.str(), filename));
+          }
+        catch (const std::exception &e)
+          {
+            throw InputError(filename + ": " + one_line(e.what()));
+          }
+      }
+    for (const auto &o : overrides)
+      set_override(prm, o);
+
+    AllParameters p;
+    p.parse(prm);
+    return p;
+  }
+
+  void print_parameters(std::ostream &out)
+  {
+    ParameterHandler prm;
+    AllParameters::declare(prm);
+    prm.print_parameters(out, ParameterHandler::PRM);
+  }
+} // namespace spatula

@@ -1,0 +1,775 @@
+#include <deal.II/base/utilities.h>
+
+#include <spatula/output.h>
+#include <spatula/peeling_problem.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <random>
+
+namespace spatula
+{
+  using namespace dealii;
+
+  namespace
+  {
+    template <int dim>
+    std::vector<const PadEffect<dim> *> effects_of(const AdhesionEffect<dim> *a,
+                                                   const FrictionEffect<dim> *f)
+    {
+      std::vector<const PadEffect<dim> *> effects;
+      if (a)
+        effects.push_back(a);
+      if (f)
+        effects.push_back(f);
+      return effects;
+    }
+
+    template <int dim>
+    std::vector<double> reference_x(const PadPoints<dim> &pad)
+    {
+      std::vector<double> x(pad.size());
+      for (unsigned int q = 0; q < pad.size(); ++q)
+        x[q] = pad.X[q][0];
+      return x;
+    }
+
+    double degrees(const double radians)
+    {
+      return radians * 180. / M_PI;
+    }
+  } // namespace
+
+  template <int dim>
+  PeelingProblem<dim>::PeelingProblem(const AllParameters &parameters)
+    : prm(parameters)
+    , adhesion_law(prm.adhesion.hamaker, prm.adhesion.d0)
+    , d_eq(adhesion_law.equilibrium_gap())
+    , disc(prm, d_eq)
+    , material(prm.material.youngs_modulus, prm.material.poisson_ratio)
+    , adhesion(prm.adhesion.enabled ? std::make_unique<AdhesionEffect<dim>>(adhesion_law) :
+                                      nullptr)
+    , friction(prm.friction.enabled ?
+                 std::make_unique<FrictionEffect<dim>>(FrictionLaw(adhesion_law,
+                                                                   prm.friction.coefficient,
+                                                                   prm.friction.s_cut,
+                                                                   prm.friction.penalty),
+                                                       reference_x(disc.pad)) :
+                 nullptr)
+    , assembly(disc, material, effects_of<dim>(adhesion.get(), friction.get()))
+    , load_path(prm, d_eq)
+    , newton(prm.solver)
+    , timer(std::cout, TimerOutput::never, TimerOutput::wall_times)
+    , debug(std::getenv("SPATULA_DEBUG") != nullptr)
+  {
+    constraints.clear();
+    constraints.merge(disc.hanging_node_constraints);
+    for (const auto i : disc.grip_dofs)
+      if (!constraints.is_constrained(i))
+        constraints.add_line(i);
+    constraints.close();
+    jacobian.reinit(disc.sparsity_pattern);
+
+    const unsigned int n = disc.dof_handler.n_dofs();
+    u.reinit(n);
+    velocity.reinit(n);
+    g_rate.reinit(n);
+    load_term.reinit(n);
+    viscous_diagonal.reinit(n);
+    grip_reaction.assign(disc.grip_dofs.size(), 0.);
+
+    TimerOutput::Scope t(timer, "assembly (residual)");
+    assembly.residual(u, residual_raw);
+    records.push_back(observe(residual_raw));
+    Pi_a0 = records.back().Pi_a;
+  }
+
+  template <int dim>
+  PeelingProblem<dim>::~PeelingProblem() = default;
+
+  template <int dim>
+  void PeelingProblem<dim>::set_grip_values(Vector<double> &v, const Level &l) const
+  {
+    for (unsigned int k = 0; k < disc.grip_dofs.size(); ++k)
+      v(disc.grip_dofs[k]) =
+        load_path.displacement(disc.grip_dof_support[k], l)[disc.grip_dof_component[k]];
+    disc.hanging_node_constraints.distribute(v);
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::grip_rate(Vector<double> &g, const Level &l) const
+  {
+    g = 0;
+    for (unsigned int k = 0; k < disc.grip_dofs.size(); ++k)
+      g(disc.grip_dofs[k]) =
+        load_path.rate(disc.grip_dof_support[k], l)[disc.grip_dof_component[k]];
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::factorize_tangent(const Vector<double> &at, const Level &l)
+  {
+    grip_rate(g_rate, l);
+    {
+      TimerOutput::Scope t(timer, "assembly (Jacobian)");
+      assembly.jacobian(at, constraints, jacobian, &g_rate, &load_term);
+    }
+    TimerOutput::Scope t(timer, "factorisation");
+    direct_solver.factorize(jacobian);
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::factorize_converged_tangent(const Level &l)
+  {
+    if (friction)
+      {
+        const ContactHistory::Rewind rewind(friction->history);
+        factorize_tangent(u, l);
+      }
+    else
+      factorize_tangent(u, l);
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::update_velocity()
+  {
+    TimerOutput::Scope t(timer, "back-substitution");
+    velocity = load_term;
+    direct_solver.solve(velocity);
+    constraints.distribute(velocity);
+    velocity += g_rate;
+    disc.hanging_node_constraints.distribute(velocity);
+  }
+
+  template <int dim>
+  double PeelingProblem<dim>::smallest_eigenvalue() const
+  {
+    // Inverse iteration with the factorised tangent; the constrained rows are
+    // decoupled, so a start vector without them never sees them.
+    TimerOutput::Scope t(timer, "back-substitution");
+    Vector<double>     x(u.size()), y(u.size());
+    std::mt19937       random(42);
+    std::uniform_real_distribution<double> uniform(-1., 1.);
+    for (unsigned int i = 0; i < x.size(); ++i)
+      x(i) = constraints.is_constrained(i) ? 0. : uniform(random);
+    x /= x.l2_norm();
+    double lambda = 0.;
+    for (unsigned int k = 0; k < 100; ++k)
+      {
+        y = x;
+        direct_solver.solve(y);
+        for (unsigned int i = 0; i < y.size(); ++i)
+          if (constraints.is_constrained(i))
+            y(i) = 0.;
+        const double next = 1. / (x * y);
+        x                 = y;
+        x /= y.l2_norm();
+        const bool done = k > 3 && std::abs(next - lambda) < 1e-8 * std::abs(next);
+        lambda          = next;
+        if (done)
+          break;
+      }
+    return lambda;
+  }
+
+  template <int dim>
+  Vector<double> PeelingProblem<dim>::predict(const Level &next, const double ds) const
+  {
+    Vector<double> start = u;
+    start.add(ds, velocity);
+    set_grip_values(start, next);
+    return start;
+  }
+
+  template <int dim>
+  typename PeelingProblem<dim>::Attempt
+  PeelingProblem<dim>::solve_from(Vector<double>        start,
+                                  const Level          &next,
+                                  const double          viscosity,
+                                  const Vector<double> *reference,
+                                  const unsigned int    max_iterations)
+  {
+    grip_rate(g_rate, next);
+    NewtonSolver::System system;
+    system.residual = [&](const Vector<double> &v, Vector<double> &F) {
+      TimerOutput::Scope t(timer, "assembly (residual)");
+      if (!assembly.residual(v, F))
+        return false;
+      constraints.condense(F);
+      if (viscosity > 0)
+        for (unsigned int i = 0; i < F.size(); ++i)
+          F(i) += viscosity * viscous_diagonal(i) * (v(i) - (*reference)(i));
+      return true;
+    };
+    system.setup_jacobian = [&](const Vector<double> &v) {
+      bool ok;
+      {
+        TimerOutput::Scope t(timer, "assembly (Jacobian)");
+        ok = assembly.jacobian(v, constraints, jacobian, &g_rate, &load_term);
+        if (viscosity > 0)
+          for (unsigned int i = 0; i < v.size(); ++i)
+            if (viscous_diagonal(i) != 0.)
+              jacobian.diag_element(i) += viscosity * viscous_diagonal(i);
+      }
+      TimerOutput::Scope t(timer, "factorisation");
+      direct_solver.factorize(jacobian);
+      return ok;
+    };
+    system.solve_jacobian = [&](Vector<double> &rhs) {
+      TimerOutput::Scope t(timer, "back-substitution");
+      direct_solver.solve(rhs);
+      constraints.distribute(rhs);
+    };
+
+    Attempt attempt;
+    attempt.u      = std::move(start);
+    attempt.newton = newton.solve(system, attempt.u, max_iterations, viscosity == 0.);
+    if (debug)
+      {
+        std::cerr << "  solve to " << next.parameter() << " viscosity " << viscosity
+                  << (attempt.newton.converged ? " converged" : " failed") << " ("
+                  << attempt.newton.message << "):";
+        for (const double r : attempt.newton.residual_history)
+          std::cerr << ' ' << r;
+        std::cerr << std::endl;
+      }
+    return attempt;
+  }
+
+  template <int dim>
+  double PeelingProblem<dim>::stored_energy(const Vector<double> &v) const
+  {
+    const double w = prm.geometry.width;
+    double       E = assembly.internal_energy(v);
+    if (adhesion || friction)
+      {
+        const auto x = assembly.pad_positions(v);
+        for (unsigned int q = 0; q < x.size(); ++q)
+          for (const PadEffect<dim> *e :
+               {static_cast<const PadEffect<dim> *>(adhesion.get()),
+                static_cast<const PadEffect<dim> *>(friction.get())})
+            if (e)
+              E += disc.pad.weight[q] * e->energy(q, x[q]);
+      }
+    return w * E;
+  }
+
+  template <int dim>
+  typename PeelingProblem<dim>::Candidate
+  PeelingProblem<dim>::judge(const Vector<double> &v) const
+  {
+    TimerOutput::Scope t(timer, "observables and output");
+    Candidate          c;
+    assembly.residual(v, c.residual_raw);
+    c.stored_energy = stored_energy(v);
+
+    const double w = prm.geometry.width;
+    double       W = 0.;
+    for (unsigned int k = 0; k < disc.grip_dofs.size(); ++k)
+      {
+        const auto i = disc.grip_dofs[k];
+        W += w * 0.5 * (grip_reaction[k] + c.residual_raw(i)) * (v(i) - u(i));
+      }
+    const auto x  = assembly.pad_positions(v);
+    double     D  = 0.;
+    double     Pa = 0.;
+    if (friction)
+      {
+        std::vector<double> xi(x.size()), d(x.size());
+        for (unsigned int q = 0; q < x.size(); ++q)
+          {
+            xi[q] = x[q][0];
+            d[q]  = x[q][dim - 1];
+          }
+        D = w * friction->history.dissipation(friction->law, xi, d, disc.pad.weight);
+      }
+    if (adhesion)
+      for (unsigned int q = 0; q < x.size(); ++q)
+        Pa += w * disc.pad.weight[q] * adhesion->energy(q, x[q]);
+    c.released = W - (c.stored_energy - current_stored_energy) - D;
+    c.detached = adhesion && std::abs(Pa) < prm.continuation.detached_fraction * std::abs(Pi_a0);
+    return c;
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::advance_state(const Vector<double> &v,
+                                          const Level          &next,
+                                          const Candidate      &c,
+                                          const bool            jump)
+  {
+    const double w      = prm.geometry.width;
+    const double W_prev = W_ext, D_prev = D_fric;
+    for (unsigned int k = 0; k < disc.grip_dofs.size(); ++k)
+      {
+        const auto   i = disc.grip_dofs[k];
+        const double r = c.residual_raw(i);
+        W_ext += w * 0.5 * (grip_reaction[k] + r) * (v(i) - u(i));
+        grip_reaction[k] = r;
+      }
+    if (friction)
+      {
+        const auto          x = assembly.pad_positions(v);
+        std::vector<double> xi(x.size()), d(x.size());
+        for (unsigned int q = 0; q < x.size(); ++q)
+          {
+            xi[q] = x[q][0];
+            d[q]  = x[q][dim - 1];
+          }
+        D_fric += w * friction->history.commit(friction->law, xi, d, disc.pad.weight);
+      }
+    if (jump)
+      W_visc += (W_ext - W_prev) - (c.stored_energy - current_stored_energy) - (D_fric - D_prev);
+    current_stored_energy = c.stored_energy;
+    residual_raw          = c.residual_raw;
+    u                     = v;
+    level                 = next;
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::accept(const Attempt     &attempt,
+                                   const Candidate   &c,
+                                   const Level       &next,
+                                   const double       ds,
+                                   const unsigned int cuts,
+                                   const bool         jump)
+  {
+    // The predictor of the next step uses the tangent Newton converged
+    // with, before the history moves on.
+    if (attempt.newton.jacobian_setups == 0)
+      factorize_tangent(attempt.u, next);
+    update_velocity();
+    advance_state(attempt.u, next, c, jump);
+
+    TimerOutput::Scope t(timer, "observables and output");
+    StepRecord         r = observe(residual_raw);
+    r.step               = records.size();
+    r.newton_iterations  = attempt.newton.iterations;
+    r.step_cuts          = cuts;
+    r.step_size          = ds;
+    r.jump               = jump;
+    records.push_back(r);
+    summary.events.observe(records, Pi_a0);
+    summary.n_newton_iterations += attempt.newton.iterations;
+    history_writer->write(r);
+    report(r);
+    if (prm.output.vtu_interval > 0 && r.step % prm.output.vtu_interval == 0)
+      {
+        PadField pad;
+        pad.x = assembly.pad_positions(u);
+        for (unsigned int q = 0; q < pad.x.size(); ++q)
+          {
+            Tensor<1, dim> T;
+            Tensor<2, dim> dT;
+            if (adhesion)
+              adhesion->add_traction(q, pad.x[q], T, dT);
+            pad.T_n.push_back(T[dim - 1]);
+            pad.T_t.push_back(friction ? friction->history.traction[q] : 0.);
+            pad.state.push_back(friction ? friction->history.state[q] : ContactState::free);
+          }
+        vtu_writer->write(r.step, r.ubar, disc, material, u, pad);
+      }
+  }
+
+  template <int dim>
+  typename PeelingProblem<dim>::Snapshot PeelingProblem<dim>::snapshot() const
+  {
+    Snapshot s{u, velocity, residual_raw, level, grip_reaction, nullptr,
+               D_fric, W_ext, W_visc, current_stored_energy};
+    if (friction)
+      s.history = std::make_unique<ContactHistory>(friction->history);
+    return s;
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::restore(const Snapshot &s)
+  {
+    u             = s.u;
+    velocity      = s.velocity;
+    residual_raw  = s.residual_raw;
+    level         = s.level;
+    grip_reaction = s.grip_reaction;
+    if (friction)
+      friction->history = *s.history;
+    D_fric                = s.D_fric;
+    W_ext                 = s.W_ext;
+    W_visc                = s.W_visc;
+    current_stored_energy = s.stored_energy;
+  }
+
+  /**
+   * Pseudo-transient continuation from the converged state to the load level
+   * `next`, where Newton fails at every step size: implicit pseudo-time steps
+   * of R(u) + c D (u - u_prev) = 0, D the stiffness diagonal, with c falling
+   * after easy steps, until plain Newton converges. Each pseudo step is a
+   * converged state of a viscous problem, so it commits friction history;
+   * the energy it releases is the work of the viscosity.
+   */
+  template <int dim>
+  bool PeelingProblem<dim>::pass_instability(const Level &next,
+                                             Jump        &jump,
+                                             Attempt     &end,
+                                             Candidate   &c_end)
+  {
+    for (unsigned int i = 0; i < u.size(); ++i)
+      viscous_diagonal(i) =
+        constraints.is_constrained(i) ? 0. : std::abs(jacobian.diag_element(i));
+
+    const auto    &cp = prm.continuation;
+    double         c  = cp.initial_viscosity;
+    const double   w  = prm.geometry.width;
+    Vector<double> reference = u;
+    set_grip_values(reference, next);
+    Vector<double> f_previous(u.size()), f_now(u.size()), du(u.size());
+
+    for (jump.pseudo_steps = 0; jump.pseudo_steps < cp.max_pseudo_steps; ++jump.pseudo_steps)
+      {
+        const Attempt a = solve_from(reference, next, c, &reference);
+        if (!a.newton.converged)
+          {
+            c *= 4.;
+            if (c > 1e4 * cp.initial_viscosity)
+              return false;
+            continue;
+          }
+        for (unsigned int i = 0; i < u.size(); ++i)
+          f_now(i) = c * viscous_diagonal(i) * (a.u(i) - reference(i));
+        du = a.u;
+        du -= u;
+        jump.viscous_work += w * 0.5 * ((f_previous * du) + (f_now * du));
+        advance_state(a.u, next, judge(a.u), true);
+        f_previous = f_now;
+        reference  = a.u;
+        if (a.newton.iterations <= prm.step_control.easy_iterations)
+          c *= cp.reduction;
+
+        if (f_now.linfty_norm() < 1e3 * prm.solver.residual_tolerance ||
+            c < 1e-6 * cp.initial_viscosity || a.newton.iterations <= 1)
+          {
+            end = solve_from(reference, next, 0., nullptr, 8);
+            if (end.newton.converged)
+              {
+                du = end.u;
+                du -= u;
+                jump.viscous_work += w * 0.5 * (f_previous * du);
+                c_end = judge(end.u);
+                return true;
+              }
+          }
+      }
+    return false;
+  }
+
+  template <int dim>
+  StepRecord PeelingProblem<dim>::observe() const
+  {
+    Vector<double> R;
+    assembly.residual(u, R);
+    return observe(R);
+  }
+
+  template <int dim>
+  StepRecord PeelingProblem<dim>::observe(const Vector<double> &R) const
+  {
+    const double w = prm.geometry.width;
+    StepRecord   r;
+    r.ubar     = level.ubar;
+    r.theta_sh = level.theta;
+
+    Tensor<1, dim> F;
+    for (unsigned int k = 0; k < disc.grip_dofs.size(); ++k)
+      F[disc.grip_dof_component[k]] += R(disc.grip_dofs[k]);
+    F *= w;
+    r.F_T   = F[0];
+    r.F_N   = F[dim - 1];
+    r.F_res = F.norm();
+    r.alpha = degrees(std::atan2(r.F_N, r.F_T));
+
+    r.Pi_int = w * assembly.internal_energy(u);
+    const auto   x     = assembly.pad_positions(u);
+    const double d_cut = prm.friction.s_cut * adhesion_law.maximum_attraction_gap() +
+                         (1. - prm.friction.s_cut) * d_eq;
+    Tensor<1, dim> F_pad;
+    double         slipping = 0.;
+    for (unsigned int q = 0; q < x.size(); ++q)
+      {
+        const double   wq = disc.pad.weight[q];
+        Tensor<1, dim> T;
+        Tensor<2, dim> dT;
+        if (adhesion)
+          {
+            r.Pi_a += w * wq * adhesion->energy(q, x[q]);
+            adhesion->add_traction(q, x[q], T, dT);
+          }
+        if (friction)
+          {
+            r.Pi_t += w * wq * friction->energy(q, x[q]);
+            T[0] += friction->history.traction[q];
+          }
+        F_pad -= w * wq * T;
+        if (x[q][dim - 1] < d_cut)
+          {
+            r.contact_length += wq;
+            if (friction && friction->history.state[q] == ContactState::slip)
+              slipping += wq;
+          }
+      }
+    r.F_pad_T       = F_pad[0];
+    r.F_pad_N       = F_pad[dim - 1];
+    r.slip_fraction = r.contact_length > 0 ? slipping / r.contact_length : 0.;
+    r.uPx           = disc.corner_P_dof == numbers::invalid_dof_index ? 0. : u(disc.corner_P_dof);
+    r.D_fric        = D_fric;
+    r.W_ext         = W_ext;
+    r.W_visc        = W_visc;
+    return r;
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::report(const StepRecord &r) const
+  {
+    if (!prm.output.verbose)
+      return;
+    std::cout << "step " << std::setw(5) << r.step << std::fixed << std::setprecision(4);
+    if (level.stage == LoadPath<dim>::Stage::rotate)
+      std::cout << "  theta_sh " << std::setw(9) << r.theta_sh << " deg";
+    else
+      std::cout << "  ubar " << std::setw(10) << r.ubar << " nm";
+    std::cout << "  alpha " << std::setw(8) << r.alpha << " deg"
+              << "  F_res " << std::setw(10) << r.F_res << " nN"
+              << "  newton " << std::setw(2) << r.newton_iterations << "  step "
+              << std::setprecision(6) << r.step_size << (r.jump ? "  (jump)" : "")
+              << std::defaultfloat << std::endl;
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::report(const Jump &j) const
+  {
+    if (prm.output.verbose)
+      std::cout << "      " << (j.detached ? "snap-off" : "jump") << " at "
+                << (j.theta_sh > 0 && j.ubar == 0 ? "theta_sh " : "ubar ")
+                << (j.theta_sh > 0 && j.ubar == 0 ? j.theta_sh : j.ubar) << ": released "
+                << j.energy_released << " aJ (viscous work " << j.viscous_work << " aJ, "
+                << j.pseudo_steps << " pseudo-time steps); eigenvalue ratio before it "
+                << j.eigenvalue_ratio << std::endl;
+  }
+
+  template <int dim>
+  RunSummary PeelingProblem<dim>::run()
+  {
+    const auto start = std::chrono::steady_clock::now();
+    std::filesystem::create_directories(prm.output.directory);
+    history_writer = std::make_unique<HistoryWriter>(prm.output.directory + "/history.csv");
+    vtu_writer     = std::make_unique<VtuWriter>(prm.output.directory);
+    history_writer->write(records.front());
+    summary.n_dofs = disc.dof_handler.n_dofs();
+    summary.Pi_a0  = Pi_a0;
+    current_stored_energy = stored_energy(u);
+
+    level.stage = load_path.stages().front();
+    factorize_tangent(u, level);
+    initial_eigenvalue         = smallest_eigenvalue();
+    summary.initial_eigenvalue = initial_eigenvalue;
+
+    auto &events = summary.events;
+    bool  done   = false;
+    for (const auto stage : load_path.stages())
+      {
+        level.stage = stage;
+        factorize_converged_tangent(level);
+        update_velocity();
+
+        const bool   rotating = stage == LoadPath<dim>::Stage::rotate;
+        const double scale =
+          rotating ? prm.step_control.rotation_step / prm.step_control.initial_step : 1.;
+        const double initial = prm.step_control.initial_step * scale;
+        StepControl  control(prm.step_control, initial, scale);
+        const double end_of_stage = load_path.end_of(stage);
+        const double jump_energy  = prm.step_control.jump_energy * std::abs(Pi_a0);
+
+        // After the snap-off the strip is pulled on until no pad point is in
+        // contact: that state is e.
+        bool         bracketing_snap = false;
+        unsigned int cuts            = 0;
+        std::vector<std::pair<double, double>> failures; // step size, alpha before
+
+        while (!done && level.parameter() < end_of_stage * (1. - 1e-14))
+          {
+            const double ds   = std::min(control.size(), end_of_stage - level.parameter());
+            const Level  next = load_path.advanced(level, ds);
+            Attempt      attempt = solve_from(predict(next, ds), next);
+            Candidate    candidate;
+            if (attempt.newton.converged)
+              candidate = judge(attempt.u);
+            const bool snapped = events.d.has_value();
+            const bool jumped =
+              attempt.newton.converged && !snapped &&
+              (candidate.detached || std::abs(candidate.released) > jump_energy);
+
+            if (attempt.newton.converged && !jumped)
+              {
+                accept(attempt, candidate, next, ds, cuts, false);
+                cuts = 0;
+                control.succeeded(attempt.newton.iterations);
+                // e: the first state without contact (within a strip length).
+                if (snapped && (records.back().contact_length == 0. ||
+                                level.parameter() > events.d->ubar + prm.geometry.length))
+                  {
+                    events.e = records.back();
+                    done     = true;
+                  }
+                continue;
+              }
+
+            ++cuts;
+            ++summary.n_step_cuts;
+            failures.emplace_back(ds, records.back().alpha);
+            if (bracketing_snap ? !control.at_minimum() : !control.at_jump_size())
+              {
+                control.cut();
+                continue;
+              }
+
+            // An instability lies between the converged state and `next`.
+            Jump jump;
+            jump.ubar     = level.ubar;
+            jump.theta_sh = level.theta;
+            factorize_converged_tangent(level);
+            jump.eigenvalue_ratio = smallest_eigenvalue() / initial_eigenvalue;
+            if (debug)
+              std::cerr << "  instability after " << level.parameter()
+                        << ", eigenvalue ratio " << jump.eigenvalue_ratio << std::endl;
+            const Snapshot   before         = snapshot();
+            const StepRecord at_instability = records.back();
+            if (!attempt.newton.converged)
+              {
+                if (!prm.continuation.enabled ||
+                    !pass_instability(next, jump, attempt, candidate))
+                  {
+                    restore(before);
+                    summary.status  = "failed";
+                    summary.message = std::string("Newton failed at the smallest step at ") +
+                                      (rotating ? "theta_sh = " : "ubar = ") +
+                                      std::to_string(level.parameter()) +
+                                      (prm.continuation.enabled ?
+                                         " and continuation could not pass it" :
+                                         " and Continuation/Enabled = false");
+                    done = true;
+                    break;
+                  }
+              }
+            if (candidate.detached && !snapped && !control.at_minimum())
+              {
+                // The snap-off: go back and bracket d with the smallest steps.
+                restore(before);
+                bracketing_snap = true;
+                control.cut();
+                continue;
+              }
+
+            accept(attempt, candidate, next, ds, cuts, true);
+            cuts                 = 0;
+            jump.detached        = candidate.detached && !snapped;
+            jump.energy_released = W_visc - before.W_visc;
+            const StepRecord &after     = records.back();
+            jump.adhesion_energy_change = after.Pi_a - at_instability.Pi_a;
+            summary.jumps.push_back(jump);
+            report(jump);
+
+            if (jump.detached)
+              {
+                events.d                     = at_instability;
+                events.alpha_star            = at_instability.alpha;
+                events.eigenvalue_ratio_at_d = jump.eigenvalue_ratio;
+                // alpha* as found with the next larger final step
+                double coarser = 0.;
+                for (const auto &[size, alpha] : failures)
+                  if (size > ds * (1. + 1e-9) && (coarser == 0. || size <= coarser))
+                    {
+                      coarser                  = size;
+                      events.alpha_star_change = at_instability.alpha - alpha;
+                    }
+                if (after.contact_length == 0.)
+                  {
+                    events.e = after;
+                    done     = true;
+                  }
+              }
+            bracketing_snap = false;
+            failures.clear();
+            control.restart(initial);
+          }
+        if (done)
+          break;
+      }
+
+    if (summary.status.empty())
+      summary.status = events.d ? "detached" : "max_displacement_reached";
+    if (events.d && !events.e)
+      events.e = records.back();
+    summary.wall_time =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    finish();
+    return summary;
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::finish()
+  {
+    summary.records = records;
+    summary.n_steps = records.size() - 1;
+    double W_max = 0., error = 0.;
+    for (const auto &r : records)
+      {
+        summary.F_res_max = std::max(summary.F_res_max, r.F_res);
+        summary.F_T_max   = std::max(summary.F_T_max, std::abs(r.F_T));
+        summary.F_N_max   = std::max(summary.F_N_max, std::abs(r.F_N));
+        W_max             = std::max(W_max, std::abs(r.W_ext));
+        error = std::max(error, std::abs(r.energy_balance_residual(records.front())));
+      }
+    summary.energy_balance_error = W_max > 0 ? error / W_max : 0.;
+    write_summary(prm.output.directory + "/summary.json", summary, prm.json);
+
+    if (!prm.output.verbose)
+      return;
+    const auto &ev = summary.events;
+    std::cout << "\nstatus: " << summary.status;
+    if (!summary.message.empty())
+      std::cout << " (" << summary.message << ")";
+    std::cout << "\n";
+    const std::pair<const char *, const std::optional<StepRecord> *> points[] = {
+      {"b (peeling starts)", &ev.b},
+      {"c (max F_res)", &ev.c},
+      {"d (last attached)", &ev.d},
+      {"e (detached)", &ev.e}};
+    for (const auto &[name, p] : points)
+      if (*p)
+        std::cout << "  " << std::left << std::setw(20) << name << std::right
+                  << "  ubar " << std::setw(10) << (*p)->ubar << " nm  alpha "
+                  << std::setw(10) << (*p)->alpha << " deg  F_res " << std::setw(10)
+                  << (*p)->F_res << " nN\n";
+    if (ev.d)
+      std::cout << "  alpha* = " << std::setprecision(8) << ev.alpha_star
+                << " deg (change against the previous final step "
+                << ev.alpha_star_change << " deg; eigenvalue ratio at d "
+                << ev.eigenvalue_ratio_at_d << ")\n"
+                << std::setprecision(6);
+    std::cout << "  steps " << summary.n_steps << ", Newton iterations "
+              << summary.n_newton_iterations << ", step cuts " << summary.n_step_cuts
+              << ", jumps " << summary.jumps.size() << ", dofs " << summary.n_dofs << "\n"
+              << "  energy balance error " << summary.energy_balance_error << " of W_ext\n";
+    if (prm.output.timings)
+      {
+        std::cout << "  wall time " << summary.wall_time << " s\n";
+        const auto calls = timer.get_summary_data(TimerOutput::n_calls);
+        for (const auto &[section, seconds] :
+             timer.get_summary_data(TimerOutput::total_wall_time))
+          std::cout << "    " << std::left << std::setw(28) << section << std::right
+                    << std::setw(10) << seconds << " s " << std::setw(8)
+                    << calls.at(section) << " calls\n";
+      }
+    std::cout << "  results in " << prm.output.directory << std::endl;
+  }
+
+  template class PeelingProblem<2>;
+} // namespace spatula
