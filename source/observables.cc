@@ -18,7 +18,7 @@ namespace spatula
     const StepRecord &mid = records[records.size() - 2];
     const StepRecord &old = records[records.size() - 3];
     constexpr double  resolution = 1e-6; // degrees
-    if (!mid.jump && mid.alpha > old.alpha + resolution && mid.alpha > now.alpha + resolution &&
+    if (!mid.jump && old.F_res > 0 && mid.alpha > old.alpha + resolution && mid.alpha > now.alpha + resolution &&
         mid.F_res > 0)
       b = mid;
     else if (now.Pi_a > -(1. - 1e-3) * std::abs(Pi_a0) && now.F_res > 0 &&

@@ -161,6 +161,8 @@ namespace spatula
     j << "  \"n_steps\": " << s.n_steps << ",\n";
     j << "  \"n_newton_iterations\": " << s.n_newton_iterations << ",\n";
     j << "  \"n_step_cuts\": " << s.n_step_cuts << ",\n";
+    j << "  \"n_failed_iterations\": " << s.n_failed_iterations << ",\n";
+    j << "  \"n_continuation_iterations\": " << s.n_continuation_iterations << ",\n";
     j << "  \"n_jumps\": " << s.jumps.size() << ",\n";
     j << "  \"jumps\": [";
     for (unsigned int i = 0; i < s.jumps.size(); ++i)

@@ -654,13 +654,14 @@ namespace spatula
         "Initial viscosity",
         "1e-2",
         Double(),
-        "Artificial viscosity of the first pseudo-time step, relative to the "
-        "diagonal of the stiffness matrix (> 0).");
-      prm.declare_entry("Reduction",
-                        "0.5",
-                        Double(),
-                        "Factor in (0, 1) by which the viscosity falls after "
-                        "an easy pseudo-time step.");
+        "Artificial viscosity c of the first pseudo-time step (> 0): the "
+        "viscous force is c E (u - u_prev) per dof, E the Young's modulus.");
+      prm.declare_entry(
+        "Pseudo step length",
+        "0.5",
+        Double(),
+        "How far (max norm) a pseudo-time step should move the strip, in cell "
+        "lengths (> 0); the viscosity adapts to it after every pseudo step.");
       prm.declare_entry("Maximum pseudo steps",
                         "400",
                         Integer(1),
@@ -679,7 +680,7 @@ namespace spatula
       prm.enter_subsection("Continuation");
       enabled           = prm.get_bool("Enabled");
       initial_viscosity = prm.get_double("Initial viscosity");
-      reduction         = prm.get_double("Reduction");
+      pseudo_step_length = prm.get_double("Pseudo step length");
       max_pseudo_steps  = prm.get_integer("Maximum pseudo steps");
       detached_fraction = prm.get_double("Detached fraction");
       prm.leave_subsection();
@@ -687,10 +688,10 @@ namespace spatula
               "Continuation/Initial viscosity",
               initial_viscosity,
               "a value > 0");
-      require(reduction > 0 && reduction < 1,
-              "Continuation/Reduction",
-              reduction,
-              "a factor in (0, 1)");
+      require(pseudo_step_length > 0,
+              "Continuation/Pseudo step length",
+              pseudo_step_length,
+              "a length > 0 cells");
       require(detached_fraction > 0 && detached_fraction < 1,
               "Continuation/Detached fraction",
               detached_fraction,

@@ -121,18 +121,6 @@ namespace spatula
   }
 
   template <int dim>
-  void PeelingProblem<dim>::factorize_converged_tangent(const Level &l)
-  {
-    if (friction)
-      {
-        const ContactHistory::Rewind rewind(friction->history);
-        factorize_tangent(u, l);
-      }
-    else
-      factorize_tangent(u, l);
-  }
-
-  template <int dim>
   void PeelingProblem<dim>::update_velocity()
   {
     TimerOutput::Scope t(timer, "back-substitution");
@@ -144,7 +132,7 @@ namespace spatula
   }
 
   template <int dim>
-  double PeelingProblem<dim>::smallest_eigenvalue() const
+  double PeelingProblem<dim>::smallest_eigenvalue(Vector<double> *mode) const
   {
     // Inverse iteration with the factorised tangent; the constrained rows are
     // decoupled, so a start vector without them never sees them.
@@ -171,6 +159,8 @@ namespace spatula
         if (done)
           break;
       }
+    if (mode)
+      *mode = x;
     return lambda;
   }
 
@@ -412,24 +402,48 @@ namespace spatula
                                              Attempt     &end,
                                              Candidate   &c_end)
   {
+    // A uniform viscosity in units of the modulus: the stiffness diagonal
+    // would make the penalty-stiff sticking points hardly move at all.
     for (unsigned int i = 0; i < u.size(); ++i)
-      viscous_diagonal(i) =
-        constraints.is_constrained(i) ? 0. : std::abs(jacobian.diag_element(i));
+      viscous_diagonal(i) = constraints.is_constrained(i) ? 0. : prm.material.youngs_modulus;
 
     const auto    &cp = prm.continuation;
     double         c  = cp.initial_viscosity;
     const double   w  = prm.geometry.width;
     Vector<double> reference = u;
     set_grip_values(reference, next);
+    const double pseudo_length =
+      cp.pseudo_step_length * prm.geometry.length / prm.mesh.cells_along_length;
+
+    // Past a limit point the strip sits near a saddle, from which pseudo time
+    // escapes only slowly; start it off along the softest mode, downhill.
+    {
+      Vector<double> R;
+      if (assembly.residual(reference, R))
+        {
+          constraints.condense(R);
+          const double scale = 1e-2 * pseudo_length / unstable_mode.linfty_norm();
+          Vector<double> pushed = reference;
+          pushed.add(((R * unstable_mode) > 0 ? -1. : 1.) * scale, unstable_mode);
+          constraints.distribute(pushed);
+          set_grip_values(pushed, next);
+          if (assembly.residual(pushed, R))
+            reference = pushed;
+        }
+    }
     Vector<double> f_previous(u.size()), f_now(u.size()), du(u.size());
+    unsigned int   since_try = 0;
+    double         farthest  = 0., failed_at = 0.;
 
     for (jump.pseudo_steps = 0; jump.pseudo_steps < cp.max_pseudo_steps; ++jump.pseudo_steps)
       {
-        const Attempt a = solve_from(reference, next, c, &reference);
+        const Attempt a = solve_from(reference, next, c, &reference, 10);
+        summary.n_continuation_iterations += a.newton.iterations;
         if (!a.newton.converged)
           {
+            failed_at = c;
             c *= 4.;
-            if (c > 1e4 * cp.initial_viscosity)
+            if (c > 1e6 * cp.initial_viscosity)
               return false;
             continue;
           }
@@ -441,13 +455,25 @@ namespace spatula
         advance_state(a.u, next, judge(a.u), true);
         f_previous = f_now;
         reference  = a.u;
-        if (a.newton.iterations <= prm.step_control.easy_iterations)
-          c *= cp.reduction;
 
-        if (f_now.linfty_norm() < 1e3 * prm.solver.residual_tolerance ||
-            c < 1e-6 * cp.initial_viscosity || a.newton.iterations <= 1)
+        // The viscosity sets how far a pseudo step moves: aim at a fixed
+        // length, so that slow creep speeds up and the snap itself is
+        // resolved; its share of the tangent keeps the viscous problem
+        // well posed where the strip is unstable.
+        const double moved = du.linfty_norm();
+        farthest           = std::max(farthest, moved);
+        // Below a viscosity that just failed it would fail again; that
+        // memory fades as the strip moves on.
+        c = std::max(c * std::clamp(moved / pseudo_length, 0.1, 4.), 2. * failed_at);
+        failed_at *= 0.5;
+
+        // Plain Newton once the strip has come to rest, or now and then.
+        const bool at_rest = farthest > 0.5 * pseudo_length && moved < 1e-2 * pseudo_length;
+        if (at_rest || ++since_try >= 20)
           {
-            end = solve_from(reference, next, 0., nullptr, 8);
+            since_try = 0;
+            end       = solve_from(reference, next, 0., nullptr, 10);
+            summary.n_continuation_iterations += end.newton.iterations;
             if (end.newton.converged)
               {
                 du = end.u;
@@ -576,7 +602,7 @@ namespace spatula
     for (const auto stage : load_path.stages())
       {
         level.stage = stage;
-        factorize_converged_tangent(level);
+        factorize_tangent(u, level);
         update_velocity();
 
         const bool   rotating = stage == LoadPath<dim>::Stage::rotate;
@@ -587,8 +613,6 @@ namespace spatula
         const double end_of_stage = load_path.end_of(stage);
         const double jump_energy  = prm.step_control.jump_energy * std::abs(Pi_a0);
 
-        // After the snap-off the strip is pulled on until no pad point is in
-        // contact: that state is e.
         bool         bracketing_snap = false;
         unsigned int cuts            = 0;
         std::vector<std::pair<double, double>> failures; // step size, alpha before
@@ -601,28 +625,20 @@ namespace spatula
             Candidate    candidate;
             if (attempt.newton.converged)
               candidate = judge(attempt.u);
-            const bool snapped = events.d.has_value();
-            const bool jumped =
-              attempt.newton.converged && !snapped &&
-              (candidate.detached || std::abs(candidate.released) > jump_energy);
+            const bool jumped = attempt.newton.converged &&
+                                (candidate.detached || std::abs(candidate.released) > jump_energy);
 
             if (attempt.newton.converged && !jumped)
               {
                 accept(attempt, candidate, next, ds, cuts, false);
                 cuts = 0;
                 control.succeeded(attempt.newton.iterations);
-                // e: the first state without contact (within a strip length).
-                if (snapped && (records.back().contact_length == 0. ||
-                                level.parameter() > events.d->ubar + prm.geometry.length))
-                  {
-                    events.e = records.back();
-                    done     = true;
-                  }
                 continue;
               }
 
             ++cuts;
             ++summary.n_step_cuts;
+            summary.n_failed_iterations += attempt.newton.iterations;
             failures.emplace_back(ds, records.back().alpha);
             if (bracketing_snap ? !control.at_minimum() : !control.at_jump_size())
               {
@@ -634,8 +650,8 @@ namespace spatula
             Jump jump;
             jump.ubar     = level.ubar;
             jump.theta_sh = level.theta;
-            factorize_converged_tangent(level);
-            jump.eigenvalue_ratio = smallest_eigenvalue() / initial_eigenvalue;
+            factorize_tangent(u, level);
+            jump.eigenvalue_ratio = smallest_eigenvalue(&unstable_mode) / initial_eigenvalue;
             if (debug)
               std::cerr << "  instability after " << level.parameter()
                         << ", eigenvalue ratio " << jump.eigenvalue_ratio << std::endl;
@@ -658,7 +674,7 @@ namespace spatula
                     break;
                   }
               }
-            if (candidate.detached && !snapped && !control.at_minimum())
+            if (candidate.detached && !control.at_minimum())
               {
                 // The snap-off: go back and bracket d with the smallest steps.
                 restore(before);
@@ -669,7 +685,7 @@ namespace spatula
 
             accept(attempt, candidate, next, ds, cuts, true);
             cuts                 = 0;
-            jump.detached        = candidate.detached && !snapped;
+            jump.detached        = candidate.detached;
             jump.energy_released = W_visc - before.W_visc;
             const StepRecord &after     = records.back();
             jump.adhesion_energy_change = after.Pi_a - at_instability.Pi_a;
@@ -689,11 +705,8 @@ namespace spatula
                       coarser                  = size;
                       events.alpha_star_change = at_instability.alpha - alpha;
                     }
-                if (after.contact_length == 0.)
-                  {
-                    events.e = after;
-                    done     = true;
-                  }
+                events.e = after;
+                done     = true;
               }
             bracketing_snap = false;
             failures.clear();
@@ -755,7 +768,9 @@ namespace spatula
                 << ev.eigenvalue_ratio_at_d << ")\n"
                 << std::setprecision(6);
     std::cout << "  steps " << summary.n_steps << ", Newton iterations "
-              << summary.n_newton_iterations << ", step cuts " << summary.n_step_cuts
+              << summary.n_newton_iterations << " (+ " << summary.n_failed_iterations
+              << " in cut steps, " << summary.n_continuation_iterations
+              << " in continuation), step cuts " << summary.n_step_cuts
               << ", jumps " << summary.jumps.size() << ", dofs " << summary.n_dofs << "\n"
               << "  energy balance error " << summary.energy_balance_error << " of W_ext\n";
     if (prm.output.timings)

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <type_traits>
-#include <utility>
 #include <vector>
 
 namespace spatula
@@ -22,7 +21,6 @@ namespace spatula
     /// Every point starts anchored where it is.
     explicit ContactHistory(const std::vector<double> &reference_x)
       : anchor(reference_x)
-      , previous_anchor(reference_x)
       , traction(reference_x.size(), 0.)
       , state(reference_x.size(), ContactState::free)
     {}
@@ -37,7 +35,6 @@ namespace spatula
                   const std::vector<double> &d,
                   const std::vector<double> &weight)
     {
-      previous_anchor = anchor;
       return visit(*this, law, xi, d, weight);
     }
 
@@ -50,32 +47,7 @@ namespace spatula
       return visit(*this, law, xi, d, weight);
     }
 
-    /**
-     * For its lifetime, the anchors are those before the last commit: the
-     * tangent of a converged step, with its own stick/slip states, can then
-     * be rebuilt (model.md §6, the predictor).
-     */
-    class Rewind
-    {
-    public:
-      explicit Rewind(ContactHistory &h)
-        : h(h)
-      {
-        std::swap(h.anchor, h.previous_anchor);
-      }
-      ~Rewind()
-      {
-        std::swap(h.anchor, h.previous_anchor);
-      }
-      Rewind(const Rewind &)            = delete;
-      Rewind &operator=(const Rewind &) = delete;
-
-    private:
-      ContactHistory &h;
-    };
-
     std::vector<double>       anchor;
-    std::vector<double>       previous_anchor;
     std::vector<double>       traction;
     std::vector<ContactState> state;
 

@@ -51,14 +51,20 @@ namespace spatula
       return d < d_cut ? coefficient * (adhesion.traction(d) - traction_at_cut) : 0.;
     }
 
-    /// Predictor-corrector return map for the tangential gap g at gap d.
+    /**
+     * Predictor-corrector return map for the tangential gap g at gap d.
+     * A point on its slip surface (to round-off) counts as slipping: that is
+     * where a slipping point sits once its anchor has been updated, and its
+     * tangent must stay the slip tangent there, not the penalty stiffness
+     * (model.md §6 on the predictor).
+     */
     Response evaluate(const double g, const double d) const
     {
       if (d >= d_cut)
         return {0., 0., 0., ContactState::free};
       const double trial = -penalty * g;
       const double limit = threshold(d);
-      if (std::abs(trial) <= limit)
+      if (std::abs(trial) < limit * (1. - 1e-10))
         return {trial, -penalty, 0., ContactState::stick};
       const double s = g > 0 ? 1. : -1.;
       return {-s * limit, 0., -s * coefficient * adhesion.stiffness(d),

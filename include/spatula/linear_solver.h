@@ -1,33 +1,52 @@
 #ifndef spatula_linear_solver_h
 #define spatula_linear_solver_h
 
-#include <deal.II/lac/sparse_direct.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/vector.h>
+
+#include <vector>
 
 namespace spatula
 {
   /**
-   * The sparse direct solver behind Newton: factorise once per Jacobian,
-   * back-substitute for every right-hand side (Newton corrections, the
+   * The sparse direct solver behind Newton: UMFPACK, called directly so that
+   * the symbolic analysis (fill-reducing ordering) is done once per sparsity
+   * pattern and only the numeric factorisation is repeated per Jacobian.
+   * Then one back-substitution per right-hand side (Newton corrections, the
    * predictor, inverse iteration).
    */
   class DirectSolver
   {
   public:
-    void factorize(const dealii::SparseMatrix<double> &K)
-    {
-      umfpack.factorize(K);
-    }
+    DirectSolver() = default;
+    ~DirectSolver();
+    DirectSolver(const DirectSolver &)            = delete;
+    DirectSolver &operator=(const DirectSolver &) = delete;
+
+    void factorize(const dealii::SparseMatrix<double> &K);
 
     /// rhs <- K^{-1} rhs (or K^{-T} rhs).
-    void solve(dealii::Vector<double> &rhs, const bool transpose = false) const
-    {
-      umfpack.solve(rhs, transpose);
-    }
+    void solve(dealii::Vector<double> &rhs, const bool transpose = false) const;
 
   private:
-    dealii::SparseDirectUMFPACK umfpack;
+    void analyse(const dealii::SparseMatrix<double> &K);
+    void free_symbolic();
+    void free_numeric();
+
+    /// The pattern the symbolic analysis belongs to.
+    const dealii::SparsityPattern *pattern = nullptr;
+    std::size_t                    pattern_entries = 0;
+
+    /// The CSR arrays of K, read by UMFPACK as the CSC arrays of K^T, with
+    /// the column indices of each row sorted; `destination` maps deal.II's
+    /// storage order (diagonal first) to them.
+    std::vector<long>        Ap, Ai;
+    std::vector<double>      Ax;
+    std::vector<std::size_t> destination;
+
+    void *symbolic = nullptr;
+    void *numeric  = nullptr;
+    mutable std::vector<double> x;
   };
 } // namespace spatula
 

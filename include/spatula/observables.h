@@ -81,6 +81,8 @@ namespace spatula
     double       Pi_a0 = 0.;
     double       F_res_max = 0., F_T_max = 0., F_N_max = 0.;
     unsigned int n_steps = 0, n_newton_iterations = 0, n_step_cuts = 0;
+    /// Newton iterations spent in attempts that were cut, and in continuation.
+    unsigned int n_failed_iterations = 0, n_continuation_iterations = 0;
     unsigned int n_dofs = 0;
     double       wall_time = 0.;
     /// max over the run of |energy balance residual| / max(W_ext)

@@ -149,7 +149,7 @@ namespace spatula
     {
       bool         enabled            = true;
       double       initial_viscosity  = 1e-2;
-      double       reduction          = 0.5;
+      double       pseudo_step_length = 0.5;
       unsigned int max_pseudo_steps   = 400;
       double       detached_fraction  = 0.01;
 

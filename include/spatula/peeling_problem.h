@@ -106,13 +106,12 @@ namespace spatula
 
     void set_grip_values(dealii::Vector<double> &v, const Level &level) const;
     void grip_rate(dealii::Vector<double> &g, const Level &level) const;
-    /// Assemble and factorise the tangent at the converged state, with the
-    /// stick/slip states it converged with (anchors before the last commit).
-    void factorize_converged_tangent(const Level &level);
     void factorize_tangent(const dealii::Vector<double> &at, const Level &level);
     /// du/ds from the factorised tangent and its load term.
     void   update_velocity();
-    double smallest_eigenvalue() const;
+    /// Inverse iteration with the factorised tangent: the eigenvalue of
+    /// smallest magnitude and, if asked, its mode.
+    double smallest_eigenvalue(dealii::Vector<double> *mode = nullptr) const;
 
     dealii::Vector<double> predict(const Level &next, const double ds) const;
     Attempt solve_from(dealii::Vector<double>        start,
@@ -174,6 +173,8 @@ namespace spatula
     std::vector<double>     grip_reaction; ///< per grip dof, per unit depth
     dealii::Vector<double>  residual_raw;  ///< R(u) of the converged state
     dealii::Vector<double>  viscous_diagonal;
+    /// The softest mode at the last instability, where continuation starts.
+    dealii::Vector<double>  unstable_mode;
     double                  Pi_a0 = 0.;
     double                  D_fric = 0., W_ext = 0., W_visc = 0.;
     double                  current_stored_energy = 0.;
