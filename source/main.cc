@@ -55,7 +55,7 @@ int main(int argc, char **argv)
         }
       else if (!arg.empty() && arg[0] == '-')
         {
-          std::cerr << "spatula: error: unknown option '" << arg << "'\n" << usage;
+          std::cerr << "spatula: error: unknown option '" << arg << "' (see spatula --help)\n";
           return 2;
         }
       else if (scene.empty())
@@ -69,7 +69,7 @@ int main(int argc, char **argv)
     }
   if (scene.empty())
     {
-      std::cerr << "spatula: error: no scene file given\n" << usage;
+      std::cerr << "spatula: error: no scene file given (see spatula --help)\n";
       return 2;
     }
 

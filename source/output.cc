@@ -3,6 +3,7 @@
 
 #include <spatula/output.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
@@ -163,7 +164,11 @@ namespace spatula
     j << "  \"n_step_cuts\": " << s.n_step_cuts << ",\n";
     j << "  \"n_failed_iterations\": " << s.n_failed_iterations << ",\n";
     j << "  \"n_continuation_iterations\": " << s.n_continuation_iterations << ",\n";
-    j << "  \"n_jumps\": " << s.jumps.size() << ",\n";
+    const auto n_limit = std::count_if(s.jumps.begin(), s.jumps.end(), [](const Jump &J) {
+      return J.limit_point();
+    });
+    j << "  \"n_jumps\": " << n_limit << ",\n";
+    j << "  \"n_traversed_failures\": " << s.jumps.size() - n_limit << ",\n";
     j << "  \"jumps\": [";
     for (unsigned int i = 0; i < s.jumps.size(); ++i)
       {
@@ -175,6 +180,7 @@ namespace spatula
           << ", \"adhesion_energy_change_aJ\": " << number(J.adhesion_energy_change)
           << ", \"pseudo_steps\": " << J.pseudo_steps
           << ", \"eigenvalue_ratio\": " << number(J.eigenvalue_ratio)
+          << ", \"limit_point\": " << (J.limit_point() ? "true" : "false")
           << ", \"detached\": " << (J.detached ? "true" : "false") << "}";
       }
     j << (s.jumps.empty() ? "],\n" : "\n  ],\n");

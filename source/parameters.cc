@@ -131,8 +131,23 @@ namespace spatula
         }
       if (std::regex_search(text,
                             m,
-                            std::regex(R"(Line <(\d+)> of file <[^>]*>:? (.*)$)")))
-        return filename + ":" + std::string(m[1]) + ": " + std::string(m[2]);
+                            std::regex(R"(Line <(\d+)> of file <[^>:]*>?:? (.*)$)")))
+        {
+          const std::string line = m[1], rest = m[2];
+          std::smatch       n;
+          if (std::regex_search(rest, n, std::regex(R"(No entry with name <(.*)> was declared)")))
+            {
+              std::string entry = entry_at_line(filename, std::stoul(line));
+              if (entry.empty())
+                entry = n[1];
+              return filename + ":" + line + ": there is no entry '" + entry +
+                     "' (see spatula --print-parameters)";
+            }
+          if (std::regex_search(rest, n, std::regex(R"(no such subsection to be entered: (.*))")))
+            return filename + ":" + line + ": there is no subsection '" + std::string(n[1]) +
+                   "' (see spatula --print-parameters)";
+          return filename + ":" + line + ": " + rest;
+        }
       return filename + ": " + text;
     }
 
@@ -612,6 +627,14 @@ namespace spatula
         Integer(1),
         "A Newton solve that has taken this many iterations (>= 1) and whose "
         "residual is still above its first one is abandoned; the step is cut.");
+      prm.declare_entry(
+        "Active set iterations",
+        "25",
+        Integer(0),
+        "When Newton fails with friction on at a step that may not be cut any "
+        "further, the step is solved again with every pad point held on its "
+        "stick/slip branch and the branches updated from the solution, up to "
+        "this many times (0 = never), before it counts as an instability.");
       prm.leave_subsection();
     }
 
@@ -625,6 +648,7 @@ namespace spatula
       step_tolerance        = prm.get_double("Step tolerance");
       divergence_factor     = prm.get_double("Divergence factor");
       stagnation_iterations = prm.get_integer("Stagnation iterations");
+      active_set_iterations = prm.get_integer("Active set iterations");
       prm.leave_subsection();
       require(residual_tolerance > 0,
               "Solver/Residual tolerance",

@@ -3,6 +3,7 @@
 #include <spatula/output.h>
 #include <spatula/peeling_problem.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -179,7 +180,8 @@ namespace spatula
                                   const Level          &next,
                                   const double          viscosity,
                                   const Vector<double> *reference,
-                                  const unsigned int    max_iterations)
+                                  const unsigned int    max_iterations,
+                                  const bool            active_set)
   {
     grip_rate(g_rate, next);
     NewtonSolver::System system;
@@ -214,8 +216,50 @@ namespace spatula
     };
 
     Attempt attempt;
-    attempt.u      = std::move(start);
+    attempt.u      = start;
     attempt.newton = newton.solve(system, attempt.u, max_iterations, viscosity == 0.);
+
+    // Semi-smooth Newton can cycle when pad points switch between stick and
+    // slip from one iteration to the next. Then hold every point on its
+    // branch, solve that smooth problem, and update the branches from the
+    // solution until they no longer change (an active-set iteration).
+    if (!attempt.newton.converged && active_set && friction &&
+        prm.solver.active_set_iterations > 0)
+      {
+        Vector<double> v        = start;
+        auto           branches = friction->branches(assembly.pad_positions(v));
+        unsigned int   spent    = attempt.newton.iterations;
+        for (unsigned int k = 0; k < prm.solver.active_set_iterations; ++k)
+          {
+            friction->hold(branches);
+            const auto r = newton.solve(system, v, max_iterations, viscosity == 0.);
+            friction->hold({});
+            spent += r.iterations;
+            if (!r.converged)
+              break;
+            const auto now     = friction->branches(assembly.pad_positions(v));
+            bool       changed = false;
+            for (unsigned int q = 0; q < now.size(); ++q)
+              changed = changed || now[q].state != branches[q].state ||
+                        (now[q].state == ContactState::slip &&
+                         now[q].direction != branches[q].direction);
+            if (!changed)
+              {
+                Vector<double> F;
+                if (system.residual(v, F) &&
+                    F.linfty_norm() <= prm.solver.residual_tolerance)
+                  {
+                    attempt.u                    = v;
+                    attempt.newton               = r;
+                    attempt.newton.converged     = true;
+                    attempt.newton.residual_norm = F.linfty_norm();
+                  }
+                break;
+              }
+            branches = now;
+          }
+        attempt.newton.iterations = spent;
+      }
     if (debug)
       {
         std::cerr << "  solve to " << next.parameter() << " viscosity " << viscosity
@@ -417,6 +461,7 @@ namespace spatula
 
     // Past a limit point the strip sits near a saddle, from which pseudo time
     // escapes only slowly; start it off along the softest mode, downhill.
+    if (jump.limit_point())
     {
       Vector<double> R;
       if (assembly.residual(reference, R))
@@ -437,7 +482,7 @@ namespace spatula
 
     for (jump.pseudo_steps = 0; jump.pseudo_steps < cp.max_pseudo_steps; ++jump.pseudo_steps)
       {
-        const Attempt a = solve_from(reference, next, c, &reference, 10);
+        const Attempt a = solve_from(reference, next, c, &reference, 10, true);
         summary.n_continuation_iterations += a.newton.iterations;
         if (!a.newton.converged)
           {
@@ -572,7 +617,11 @@ namespace spatula
   void PeelingProblem<dim>::report(const Jump &j) const
   {
     if (prm.output.verbose)
-      std::cout << "      " << (j.detached ? "snap-off" : "jump") << " at "
+      std::cout << "      "
+                << (j.detached        ? "snap-off" :
+                    j.limit_point()   ? "jump" :
+                                        "solver failure passed")
+                << " at "
                 << (j.theta_sh > 0 && j.ubar == 0 ? "theta_sh " : "ubar ")
                 << (j.theta_sh > 0 && j.ubar == 0 ? j.theta_sh : j.ubar) << ": released "
                 << j.energy_released << " aJ (viscous work " << j.viscous_work << " aJ, "
@@ -621,18 +670,31 @@ namespace spatula
           {
             const double ds   = std::min(control.size(), end_of_stage - level.parameter());
             const Level  next = load_path.advanced(level, ds);
-            Attempt      attempt = solve_from(predict(next, ds), next);
+            // The active-set fallback is dear; it is kept for steps that may
+            // not be cut any further.
+            const bool last_resort = bracketing_snap ? control.at_minimum() : control.at_jump_size();
+            Attempt attempt = solve_from(predict(next, ds), next, 0., nullptr, 0, last_resort);
             Candidate    candidate;
             if (attempt.newton.converged)
               candidate = judge(attempt.u);
-            const bool jumped = attempt.newton.converged &&
-                                (candidate.detached || std::abs(candidate.released) > jump_energy);
+            // A converged step may still have leapt over an instability:
+            // it then releases energy that a quasi-static step cannot.
+            const bool jumped =
+              attempt.newton.converged && std::abs(candidate.released) > jump_energy;
 
             if (attempt.newton.converged && !jumped)
               {
                 accept(attempt, candidate, next, ds, cuts, false);
                 cuts = 0;
                 control.succeeded(attempt.newton.iterations);
+                // Peeled off without a snap: the last state in contact is d.
+                if (candidate.detached && records.back().contact_length == 0.)
+                  {
+                    events.d          = records[records.size() - 2];
+                    events.e          = records.back();
+                    events.alpha_star = events.d->alpha;
+                    done              = true;
+                  }
                 continue;
               }
 
@@ -771,7 +833,11 @@ namespace spatula
               << summary.n_newton_iterations << " (+ " << summary.n_failed_iterations
               << " in cut steps, " << summary.n_continuation_iterations
               << " in continuation), step cuts " << summary.n_step_cuts
-              << ", jumps " << summary.jumps.size() << ", dofs " << summary.n_dofs << "\n"
+              << ", jumps " << std::count_if(summary.jumps.begin(), summary.jumps.end(),
+                                             [](const Jump &j) { return j.limit_point(); })
+              << " (+ " << std::count_if(summary.jumps.begin(), summary.jumps.end(),
+                                         [](const Jump &j) { return !j.limit_point(); })
+              << " solver failures passed), dofs " << summary.n_dofs << "\n"
               << "  energy balance error " << summary.energy_balance_error << " of W_ext\n";
     if (prm.output.timings)
       {

@@ -1,3 +1,8 @@
 set(TEST_LIBRARIES spatula_core)
 set(TEST_TARGET spatula)
 deal_ii_pickup_tests()
+
+# The command line itself: bad input must give one clear message and exit 2.
+add_test(NAME spatula/bad_input
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:spatula>
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -71,6 +71,31 @@ namespace spatula
               ContactState::slip};
     }
 
+    /**
+     * The traction of a prescribed branch of the return map, extended past
+     * its own range: sticking stays a penalty spring however far it is
+     * pulled, slipping keeps its direction. Used to solve with the contact
+     * states held fixed (an active-set iteration).
+     */
+    Response evaluate_on_branch(const double       g,
+                                const double       d,
+                                const ContactState state,
+                                const double       direction) const
+    {
+      switch (state)
+        {
+          case ContactState::stick:
+            return {-penalty * g, -penalty, 0., state};
+          case ContactState::slip:
+            if (d < d_cut)
+              return {-direction * threshold(d), 0.,
+                      -direction * coefficient * adhesion.stiffness(d), state};
+            return {0., 0., 0., state};
+          default:
+            return {0., 0., 0., state};
+        }
+    }
+
     /// The anchor after a converged step that ended in response r at xi.
     double updated_anchor(const double xi, const double anchor, const Response &r) const
     {

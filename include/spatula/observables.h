@@ -1,6 +1,7 @@
 #ifndef spatula_observables_h
 #define spatula_observables_h
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -55,6 +56,14 @@ namespace spatula
     /// Smallest eigenvalue of the tangent before the jump / initial one.
     double       eigenvalue_ratio = 0.;
     bool         detached = false;
+
+    /// A real limit point has a (nearly) singular tangent; where it does
+    /// not, Newton failed for other reasons (stick/slip switching) and the
+    /// continuation only traversed a solver failure.
+    bool limit_point() const
+    {
+      return std::abs(eigenvalue_ratio) < 1e-2;
+    }
   };
 
   /// The peeling events b, c, d, e of model.md §6 and alpha* = alpha(d).

@@ -84,7 +84,10 @@ namespace spatula
                       dealii::Tensor<1, dim>   &T,
                       dealii::Tensor<2, dim>   &dT_dx) const override
     {
-      const auto r = law.evaluate(x[0] - history.anchor[q], x[dim - 1]);
+      const double g = x[0] - history.anchor[q];
+      const auto   r = held.empty() ?
+                         law.evaluate(g, x[dim - 1]) :
+                         law.evaluate_on_branch(g, x[dim - 1], held[q].state, held[q].direction);
       T[0] += r.traction;
       dT_dx[0][0] += r.d_dxi;
       dT_dx[0][dim - 1] += r.d_dd;
@@ -97,8 +100,35 @@ namespace spatula
       return 0.5 * r.traction * r.traction / law.penalty;
     }
 
+    /// The state of the return map at every pad point.
+    struct Branch
+    {
+      ContactState state;
+      double       direction; ///< sign of g when slipping
+    };
+
+    std::vector<Branch> branches(const std::vector<dealii::Point<dim>> &x) const
+    {
+      std::vector<Branch> b(x.size());
+      for (unsigned int q = 0; q < x.size(); ++q)
+        {
+          const double g = x[q][0] - history.anchor[q];
+          b[q]           = {law.evaluate(g, x[q][dim - 1]).state, g > 0 ? 1. : -1.};
+        }
+      return b;
+    }
+
+    /// Hold every point on the given branch (empty: the return map decides).
+    void hold(const std::vector<Branch> &b)
+    {
+      held = b;
+    }
+
     const FrictionLaw law;
     ContactHistory    history;
+
+  private:
+    std::vector<Branch> held;
   };
 } // namespace spatula
 

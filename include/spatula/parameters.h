@@ -140,6 +140,7 @@ namespace spatula
       double       step_tolerance           = 1e-12;
       double       divergence_factor        = 1e6;
       unsigned int stagnation_iterations    = 6;
+      unsigned int active_set_iterations    = 25;
 
       static void declare(dealii::ParameterHandler &prm);
       void        parse(dealii::ParameterHandler &prm);

@@ -118,7 +118,8 @@ namespace spatula
                        const Level                  &next,
                        const double                  viscosity      = 0.,
                        const dealii::Vector<double> *reference      = nullptr,
-                       const unsigned int            max_iterations = 0);
+                       const unsigned int            max_iterations = 0,
+                       const bool                    active_set     = false);
     /// Pi_int + Pi_a + Pi_t of a state, aJ.
     double    stored_energy(const dealii::Vector<double> &v) const;
     Candidate judge(const dealii::Vector<double> &v) const;

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Shared set-up of the README's two commands: install the Debian packages the
+# build and the tests need (only those missing), then configure a Release
+# build in build/ and build it with two jobs. Safe to re-run.
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+
+packages=(cmake make g++ libdeal.ii-dev numdiff perl python3-numpy python3-matplotlib)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "spatula set-up: installing ${missing[*]}"
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S "$top" -B "$top/build" -DCMAKE_BUILD_TYPE=Release > "$top/build.log" 2>&1 \
+  || { cat "$top/build.log"; exit 1; }
+cmake --build "$top/build" -j2 >> "$top/build.log" 2>&1 \
+  || { tail -n 60 "$top/build.log"; exit 1; }
+echo "spatula set-up: built $top/build/spatula"

@@ -1,0 +1,76 @@
+// Model EA's return map (model.md §4): stick below the sliding threshold,
+// slip at it, the anchor update, no friction beyond d_cut, and the tangent
+// against finite differences in stick and in slip.
+
+#include <spatula/friction_law.h>
+
+#include "tests.h"
+
+#include <cmath>
+
+using spatula::ContactState;
+
+int main()
+{
+  const spatula::AdhesionLaw adhesion(0.1, 0.4);
+  const spatula::FrictionLaw law(adhesion, 0.3, 1.0, 200.);
+  const double               d_eq = adhesion.equilibrium_gap();
+
+  testing::check(std::abs(law.d_cut - adhesion.maximum_attraction_gap()) < 1e-15,
+                 "s_cut = 1: d_cut = d_max");
+  const spatula::FrictionLaw half(adhesion, 0.3, 0.5, 200.);
+  testing::check(std::abs(half.d_cut - 0.5 * (d_eq + adhesion.maximum_attraction_gap())) <
+                   1e-15,
+                 "s_cut = 0.5: d_cut halfway between d_eq and d_max");
+  testing::check(std::abs(law.threshold(d_eq) - 0.3 * (0. - adhesion.traction(law.d_cut))) <
+                     1e-15 &&
+                   law.threshold(law.d_cut) == 0. && law.threshold(0.24) > law.threshold(d_eq),
+                 "T_sl = mu_s [T_n(d) - T_n(d_cut)]: positive at d_eq, zero at d_cut, "
+                 "larger in compression");
+
+  const double limit = law.threshold(d_eq);
+  const auto   stick = law.evaluate(0.5 * limit / 200., d_eq);
+  testing::check(stick.state == ContactState::stick &&
+                   std::abs(stick.traction + 0.5 * limit) < 1e-15 && stick.d_dxi == -200. &&
+                   stick.d_dd == 0.,
+                 "below the threshold: stick, T_t = -eps g, tangent (-eps, 0)");
+  const auto slip = law.evaluate(3. * limit / 200., d_eq);
+  testing::check(slip.state == ContactState::slip && std::abs(slip.traction + limit) < 1e-15 &&
+                   slip.d_dxi == 0.,
+                 "beyond the threshold: slip, T_t = -T_sl sign(g)");
+  const auto back = law.evaluate(-3. * limit / 200., d_eq);
+  testing::check(back.state == ContactState::slip && std::abs(back.traction - limit) < 1e-15,
+                 "slip in the other direction: T_t = +T_sl");
+  const auto off = law.evaluate(1., law.d_cut + 1e-9);
+  testing::check(off.state == ContactState::free && off.traction == 0. && off.d_dxi == 0. &&
+                   off.d_dd == 0.,
+                 "d >= d_cut: no friction");
+
+  // Anchors after the commit.
+  const double xi = 10., anchor = 10. - 3. * limit / 200.;
+  testing::check(law.updated_anchor(xi, anchor, stick) == anchor, "stick keeps the anchor");
+  const double new_anchor = law.updated_anchor(xi, anchor, slip);
+  testing::check(std::abs(-200. * (xi - new_anchor) - slip.traction) < 1e-12,
+                 "slip moves the anchor onto the slip surface: -eps (xi - xi0) = T_t");
+  testing::check(law.updated_anchor(xi, anchor, off) == xi, "a free point is anchored where it is");
+  const auto again = law.evaluate(xi - new_anchor, d_eq);
+  testing::check(again.state == ContactState::slip && again.d_dxi == 0.,
+                 "on its slip surface a point keeps the slip tangent");
+
+  // Tangent against central differences in (xi, d).
+  const auto fd_error = [&](const double g, const double d) {
+    const auto   r = law.evaluate(g, d);
+    const double h = 1e-8;
+    const double dxi =
+      (law.evaluate(g + h, d).traction - law.evaluate(g - h, d).traction) / (2 * h);
+    const double dd =
+      (law.evaluate(g, d + h).traction - law.evaluate(g, d - h).traction) / (2 * h);
+    return std::max(std::abs(dxi - r.d_dxi) / 200., std::abs(dd - r.d_dd) / (std::abs(r.d_dd) + 1e-3));
+  };
+  const double e_stick = std::max(fd_error(0.3 * limit / 200., 0.25), fd_error(-0.2 * limit / 200., 0.27));
+  const double e_slip  = std::max(fd_error(5. * limit / 200., 0.25), fd_error(-4. * limit / 200., 0.29));
+  testing::check(e_stick < 1e-6, "stick tangent against finite differences",
+                 testing::values(e_stick));
+  testing::check(e_slip < 1e-6, "slip tangent against finite differences (non-symmetric)",
+                 testing::values(e_slip));
+}
