@@ -686,6 +686,13 @@ namespace spatula
         Double(),
         "How far (max norm) a pseudo-time step should move the strip, in cell "
         "lengths (> 0); the viscosity adapts to it after every pseudo step.");
+      prm.declare_entry(
+        "Initial push",
+        "0.01",
+        Double(),
+        "Past a limit point, continuation starts with a push along the softest "
+        "mode of this fraction of the pseudo step length (>= 0): large enough "
+        "to leave the saddle quickly, small enough to stay in its basin.");
       prm.declare_entry("Maximum pseudo steps",
                         "400",
                         Integer(1),
@@ -705,6 +712,7 @@ namespace spatula
       enabled           = prm.get_bool("Enabled");
       initial_viscosity = prm.get_double("Initial viscosity");
       pseudo_step_length = prm.get_double("Pseudo step length");
+      initial_push       = prm.get_double("Initial push");
       max_pseudo_steps  = prm.get_integer("Maximum pseudo steps");
       detached_fraction = prm.get_double("Detached fraction");
       prm.leave_subsection();
@@ -712,6 +720,10 @@ namespace spatula
               "Continuation/Initial viscosity",
               initial_viscosity,
               "a value > 0");
+      require(initial_push >= 0,
+              "Continuation/Initial push",
+              initial_push,
+              "a fraction >= 0");
       require(pseudo_step_length > 0,
               "Continuation/Pseudo step length",
               pseudo_step_length,

@@ -467,7 +467,7 @@ namespace spatula
       if (assembly.residual(reference, R))
         {
           constraints.condense(R);
-          const double scale = 1e-2 * pseudo_length / unstable_mode.linfty_norm();
+          const double scale = cp.initial_push * pseudo_length / unstable_mode.linfty_norm();
           Vector<double> pushed = reference;
           pushed.add(((R * unstable_mode) > 0 ? -1. : 1.) * scale, unstable_mode);
           constraints.distribute(pushed);
@@ -497,7 +497,8 @@ namespace spatula
         du = a.u;
         du -= u;
         jump.viscous_work += w * 0.5 * ((f_previous * du) + (f_now * du));
-        advance_state(a.u, next, judge(a.u), true);
+        const Candidate now = judge(a.u);
+        advance_state(a.u, next, now, true);
         f_previous = f_now;
         reference  = a.u;
 
@@ -513,8 +514,9 @@ namespace spatula
         failed_at *= 0.5;
 
         // Plain Newton once the strip has come to rest, or now and then.
+        // Once detached, what is left is the spring-back of a free strip.
         const bool at_rest = farthest > 0.5 * pseudo_length && moved < 1e-2 * pseudo_length;
-        if (at_rest || ++since_try >= 20)
+        if (at_rest || now.detached || ++since_try >= 20)
           {
             since_try = 0;
             end       = solve_from(reference, next, 0., nullptr, 10);
@@ -719,10 +721,17 @@ namespace spatula
                         << ", eigenvalue ratio " << jump.eigenvalue_ratio << std::endl;
             const Snapshot   before         = snapshot();
             const StepRecord at_instability = records.back();
+            // Continuation runs at a load a jump step past the instability
+            // (d itself is bracketed by the failed steps): the larger
+            // overshoot drives the strip away from the limit point faster.
+            Level target = next;
             if (!attempt.newton.converged)
               {
+                target = load_path.advanced(level,
+                                            std::min(std::max(ds, prm.step_control.jump_step * scale),
+                                                     end_of_stage - level.parameter()));
                 if (!prm.continuation.enabled ||
-                    !pass_instability(next, jump, attempt, candidate))
+                    !pass_instability(target, jump, attempt, candidate))
                   {
                     restore(before);
                     summary.status  = "failed";
@@ -745,7 +754,7 @@ namespace spatula
                 continue;
               }
 
-            accept(attempt, candidate, next, ds, cuts, true);
+            accept(attempt, candidate, target, target.parameter() - level.parameter(), cuts, true);
             cuts                 = 0;
             jump.detached        = candidate.detached;
             jump.energy_released = W_visc - before.W_visc;

@@ -151,6 +151,7 @@ namespace spatula
       bool         enabled            = true;
       double       initial_viscosity  = 1e-2;
       double       pseudo_step_length = 0.5;
+      double       initial_push       = 0.01;
       unsigned int max_pseudo_steps   = 400;
       double       detached_fraction  = 0.01;
 

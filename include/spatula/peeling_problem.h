@@ -167,7 +167,6 @@ namespace spatula
     /// the last assembled Jacobian (the predictor's right-hand side).
     dealii::Vector<double> g_rate;
     dealii::Vector<double> load_term;
-    bool                   tangent_is_current = false;
 
     Level                   level;
     std::vector<StepRecord> records;
