@@ -273,6 +273,7 @@ namespace spatula
     }
 
     records.emplace_back(step, solution_file);
+    std::sort(records.begin(), records.end());
     std::ofstream pvd(directory + "/solution.pvd");
     pvd << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
            "byte_order=\"LittleEndian\">\n<Collection>\n";

@@ -389,21 +389,28 @@ namespace spatula
     history_writer->write(r);
     report(r);
     if (prm.output.vtu_interval > 0 && r.step % prm.output.vtu_interval == 0)
+      write_vtu(r, u, friction ? &friction->history : nullptr);
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::write_vtu(const StepRecord     &r,
+                                      const Vector<double> &state,
+                                      const ContactHistory *history) const
+  {
+    TimerOutput::Scope t(timer, "observables and output");
+    PadField           pad;
+    pad.x = assembly.pad_positions(state);
+    for (unsigned int q = 0; q < pad.x.size(); ++q)
       {
-        PadField pad;
-        pad.x = assembly.pad_positions(u);
-        for (unsigned int q = 0; q < pad.x.size(); ++q)
-          {
-            Tensor<1, dim> T;
-            Tensor<2, dim> dT;
-            if (adhesion)
-              adhesion->add_traction(q, pad.x[q], T, dT);
-            pad.T_n.push_back(T[dim - 1]);
-            pad.T_t.push_back(friction ? friction->history.traction[q] : 0.);
-            pad.state.push_back(friction ? friction->history.state[q] : ContactState::free);
-          }
-        vtu_writer->write(r.step, r.ubar, disc, material, u, pad);
+        Tensor<1, dim> T;
+        Tensor<2, dim> dT;
+        if (adhesion)
+          adhesion->add_traction(q, pad.x[q], T, dT);
+        pad.T_n.push_back(T[dim - 1]);
+        pad.T_t.push_back(history ? history->traction[q] : 0.);
+        pad.state.push_back(history ? history->state[q] : ContactState::free);
       }
+    vtu_writer->write(r.step, r.ubar, disc, material, state, pad);
   }
 
   template <int dim>
@@ -721,6 +728,7 @@ namespace spatula
                         << ", eigenvalue ratio " << jump.eigenvalue_ratio << std::endl;
             const Snapshot   before         = snapshot();
             const StepRecord at_instability = records.back();
+            const Level      from           = level;
             // Continuation runs at a load a jump step past the instability
             // (d itself is bracketed by the failed steps): the larger
             // overshoot drives the strip away from the limit point faster.
@@ -754,7 +762,14 @@ namespace spatula
                 continue;
               }
 
-            accept(attempt, candidate, target, target.parameter() - level.parameter(), cuts, true);
+            // The last attached state goes to ParaView too, before it is left.
+            if (candidate.detached && prm.output.vtu_interval > 0 &&
+                at_instability.step % prm.output.vtu_interval != 0)
+              write_vtu(at_instability, before.u, before.history.get());
+            accept(attempt, candidate, target, target.parameter() - from.parameter(), cuts, true);
+            if (candidate.detached && prm.output.vtu_interval > 0 &&
+                records.back().step % prm.output.vtu_interval != 0)
+              write_vtu(records.back(), u, friction ? &friction->history : nullptr);
             cuts                 = 0;
             jump.detached        = candidate.detached;
             jump.energy_released = W_visc - before.W_visc;

@@ -6,3 +6,7 @@ deal_ii_pickup_tests()
 add_test(NAME spatula/bad_input
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:spatula>
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The study's sweep runner and report generator on a small sweep.
+add_test(NAME spatula/study_pipeline
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_pipeline.sh ${CMAKE_SOURCE_DIR})

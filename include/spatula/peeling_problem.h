@@ -141,6 +141,10 @@ namespace spatula
 
     StepRecord observe(const dealii::Vector<double> &residual_raw) const;
     void       report(const StepRecord &r) const;
+    /// VTU of a state (and its friction history), labelled as record r.
+    void       write_vtu(const StepRecord             &r,
+                         const dealii::Vector<double> &state,
+                         const ContactHistory         *history) const;
     void       report(const Jump &j) const;
     void       finish();
 

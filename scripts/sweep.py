@@ -1,0 +1,182 @@
+#!/usr/bin/env python3
+"""Run a sweep of spatula scenes: a base scene plus lists of overrides.
+
+A sweep file is JSON:
+
+    {
+      "base":   "parameters/default.prm",        # relative to the repository
+      "output": "results/angles",                # one directory per scene below it
+      "set":    {"Mesh/Polynomial degree": 1},   # overrides for every scene (optional)
+      "groups": [
+        {"name": "I-{Loading/Peeling angle}",
+         "set":  {"Loading/Type": "I"},
+         "vary": {"Loading/Peeling angle": [10, 15, 20]}},
+        ...
+      ]
+    }
+
+Each group runs the Cartesian product of its "vary" lists; "name" names the
+output directory of each scene ({Entry} is replaced by its value). Scenes run
+concurrently (-j, default: all cores), each with one assembly thread and one
+BLAS thread, so processes x threads never exceed the cores. A scene whose
+summary.json exists and is not "failed" is skipped, so an interrupted sweep
+resumes where it stopped. One line is printed per finished scene.
+
+Spreading a sweep over machines: every scene has a fixed index in the
+expanded list; --shard K/N runs the scenes whose index is K mod N (K from 0).
+Under MPI (mpirun -n N scripts/sweep.py FILE) each rank takes the shard of its
+rank automatically; a cluster array job passes its task id, for example
+`--shard $SLURM_ARRAY_TASK_ID/$SLURM_ARRAY_TASK_COUNT`. All shards write into
+the same output tree, which the report reads when they are done.
+"""
+
+import argparse
+import concurrent.futures
+import itertools
+import json
+import os
+import subprocess
+import sys
+import time
+
+TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def expand(sweep, extra=None):
+    """The scenes of a sweep, in a fixed order: (name, {entry: value}).
+    Later overrides win: the sweep's "set", the group's, its "vary", extra."""
+    scenes = []
+    for group in sweep["groups"]:
+        vary = group.get("vary", {})
+        keys = list(vary)
+        for values in itertools.product(*(vary[k] for k in keys)):
+            overrides = dict(sweep.get("set", {}))
+            overrides.update(group.get("set", {}))
+            overrides.update(zip(keys, values))
+            overrides.update(extra or {})
+            name = group["name"]
+            for k, v in overrides.items():
+                name = name.replace("{" + k + "}", format_value(v))
+            scenes.append((name, overrides))
+    names = [n for n, _ in scenes]
+    duplicates = {n for n in names if names.count(n) > 1}
+    if duplicates:
+        sys.exit(f"sweep: scene names are not unique: {sorted(duplicates)}")
+    return scenes
+
+
+def format_value(v):
+    if isinstance(v, float) and v.is_integer():
+        return str(int(v))
+    return str(v)
+
+
+def complete(directory):
+    try:
+        with open(os.path.join(directory, "summary.json")) as f:
+            return json.load(f).get("status") not in (None, "failed")
+    except (OSError, ValueError):
+        return False
+
+
+def run_scene(spatula, base, directory, overrides):
+    command = [spatula, "--threads", "1"]
+    for k, v in overrides.items():
+        command += ["--set", f"{k}={format_value(v)}"]
+    command += ["--set", f"Output/Directory={directory}", "--set", "Output/Verbose=false",
+                base]
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
+    start = time.time()
+    os.makedirs(directory, exist_ok=True)
+    with open(os.path.join(directory, "run.log"), "w") as log:
+        status = subprocess.call(command, stdout=log, stderr=subprocess.STDOUT, env=env,
+                                 cwd=TOP)
+    return status, time.time() - start
+
+
+def describe(directory):
+    try:
+        with open(os.path.join(directory, "summary.json")) as f:
+            s = json.load(f)
+    except (OSError, ValueError):
+        return "no summary"
+    text = s["status"]
+    if s.get("alpha_star_deg") is not None:
+        text += f", alpha* = {s['alpha_star_deg']:.4f} deg"
+    if s.get("message"):
+        text += f" ({s['message']})"
+    return text
+
+
+def mpi_shard():
+    for rank, size in (("OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"),
+                       ("PMI_RANK", "PMI_SIZE")):
+        if rank in os.environ and size in os.environ:
+            return int(os.environ[rank]), int(os.environ[size])
+    return 0, 1
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("sweep", nargs="+", help="sweep file(s), JSON")
+    parser.add_argument("-j", "--jobs", type=int, default=os.cpu_count(),
+                        help="scenes run at once (default: all cores)")
+    parser.add_argument("--shard", default=None,
+                        help="K/N: run only the scenes whose index is K mod N")
+    parser.add_argument("--spatula", default=os.path.join(TOP, "build", "spatula"))
+    parser.add_argument("--output", default=None,
+                        help="write below this directory instead (one subdirectory per "
+                             "sweep file, named after its output)")
+    parser.add_argument("--set", action="append", default=[], metavar="ENTRY=VALUE",
+                        help="an extra override for every scene (repeatable)")
+    parser.add_argument("--list", action="store_true", help="print the scenes and stop")
+    args = parser.parse_args()
+
+    if args.shard:
+        k, n = (int(x) for x in args.shard.split("/"))
+    else:
+        k, n = mpi_shard()
+    if not 0 <= k < n:
+        sys.exit(f"sweep: bad shard {k}/{n}")
+    jobs = max(1, min(args.jobs, os.cpu_count() or 1))
+
+    work = []
+    for path in args.sweep:
+        with open(path) as f:
+            sweep = json.load(f)
+        base = os.path.join(TOP, sweep["base"])
+        output = os.path.join(TOP, sweep["output"])
+        if args.output:
+            output = os.path.join(os.path.abspath(args.output), os.path.basename(sweep["output"]))
+        extra = dict(e.split("=", 1) for e in args.set)
+        for index, (name, overrides) in enumerate(expand(sweep, extra)):
+            if index % n == k:
+                work.append((os.path.join(output, name), base, overrides))
+
+    if args.list:
+        for directory, _, overrides in work:
+            print(os.path.relpath(directory, TOP), overrides)
+        return 0
+    if not os.access(args.spatula, os.X_OK):
+        sys.exit(f"sweep: {args.spatula} is not built (run scripts/setup.sh)")
+
+    todo = [w for w in work if not complete(w[0])]
+    print(f"sweep: {len(work)} scenes, {len(work) - len(todo)} already complete, "
+          f"running {len(todo)} with {jobs} at a time", flush=True)
+    failures = 0
+    start = time.time()
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        futures = {pool.submit(run_scene, args.spatula, base, d, o): d for d, base, o in todo}
+        for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
+            directory = futures[future]
+            status, seconds = future.result()
+            failures += status != 0
+            print(f"[{done}/{len(todo)}] {os.path.relpath(directory, TOP)}: "
+                  f"{describe(directory)} ({seconds:.0f} s)", flush=True)
+    print(f"sweep: done in {time.time() - start:.0f} s, {failures} failed", flush=True)
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
