@@ -84,6 +84,12 @@ int main(int argc, char **argv)
       return 2;
     }
 
+  if (prm.loading.type == spatula::Parameters::LoadingType::III &&
+      prm.loading.peeling_angle != prm.loading.shaft_angle)
+    std::cout << "note: Loading/Type = III pulls along the shaft at "
+              << prm.loading.shaft_angle << " deg; Loading/Peeling angle = "
+              << prm.loading.peeling_angle << " is not used\n";
+
   if (threads > 0)
     dealii::MultithreadInfo::set_thread_limit(threads);
 

@@ -390,7 +390,8 @@ namespace spatula
                         "90",
                         Double(),
                         "Angle theta_p of the pull in degrees, in [0, 180], "
-                        "from +x (towards the shaft end) to +y. Types I and II.");
+                        "from +x (towards the shaft end) to +y. Types I and II; Type III "
+                        "ignores it and pulls along the shaft.");
       prm.declare_entry("Shaft angle",
                         "0",
                         Double(),
@@ -435,12 +436,6 @@ namespace spatula
               "Loading/Shaft angle",
               shaft_angle,
               "0 for Loading/Type = I (use Type II or III to rotate the shaft)");
-      require(type != LoadingType::III || peeling_angle == 90 ||
-                peeling_angle == shaft_angle,
-              "Loading/Peeling angle",
-              peeling_angle,
-              "left at its default for Loading/Type = III, which pulls along "
-              "the shaft (set Loading/Shaft angle)");
       require(maximum_displacement > 0,
               "Loading/Maximum displacement",
               maximum_displacement,

@@ -35,7 +35,7 @@ for line in md.splitlines():
         rows[int(m.group(1))] = m.groups()[1:]
 for kind, column in (("I", 0), ("III", 2)):
     for angle in (30, 60, 90):
-        s = json.load(open(os.path.join(work, "results", "small", f"{kind}-{angle}", "summary.json")))
+        s = json.load(open(os.path.join(work, "results", "angles", f"{kind}-{angle}", "summary.json")))
         cell = rows[angle][column]
         expect = f"{s['alpha_star_deg']:.3f}" if s["status"] == "detached" else "–"
         assert cell == expect, (kind, angle, cell, expect)
