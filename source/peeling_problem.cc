@@ -519,6 +519,10 @@ namespace spatula
         // memory fades as the strip moves on.
         c = std::max(c * std::clamp(moved / pseudo_length, 0.1, 4.), 2. * failed_at);
         failed_at *= 0.5;
+        if (prm.output.verbose && (jump.pseudo_steps + 1) % 25 == 0)
+          std::cout << "      continuation towards ubar " << next.ubar << ": pseudo step "
+                    << jump.pseudo_steps + 1 << ", viscosity " << c << ", moved " << moved
+                    << " nm" << (now.detached ? ", detached" : "") << std::endl;
 
         // Plain Newton once the strip has come to rest, or now and then.
         // Once detached, what is left is the spring-back of a free strip.
