@@ -10,19 +10,22 @@ namespace spatula
     if (!c || now.F_res > c->F_res)
       c = now;
 
-    // b: the pad starts to peel, where alpha has its first local maximum.
-    // Without friction alpha stays at 90 degrees; there b is where Pi_a
-    // leaves -Pi_a0.
-    if (b || records.size() < 3)
-      return;
-    const StepRecord &mid = records[records.size() - 2];
-    const StepRecord &old = records[records.size() - 3];
-    constexpr double  resolution = 1e-6; // degrees
-    if (!mid.jump && old.F_res > 0 && mid.alpha > old.alpha + resolution && mid.alpha > now.alpha + resolution &&
-        mid.F_res > 0)
-      b = mid;
-    else if (now.Pi_a > -(1. - 1e-3) * std::abs(Pi_a0) && now.F_res > 0 &&
-             std::abs(now.F_T) < 1e-6 * std::abs(now.F_N))
-      b = now;
+    // b: the pad starts to peel. With friction, alpha has its first local
+    // maximum there (Type I), unless the shaft is rotated: then alpha rises
+    // until just before d, and b is where Pi_a leaves -Pi_a0, as without
+    // friction, where alpha stays at 90 degrees.
+    if (!adhesion_leaves && now.Pi_a > -(1. - 1e-3) * std::abs(Pi_a0) && now.F_res > 0)
+      adhesion_leaves = now;
+    if (!first_alpha_maximum && records.size() >= 3)
+      {
+        const StepRecord &mid        = records[records.size() - 2];
+        const StepRecord &old        = records[records.size() - 3];
+        constexpr double  resolution = 1e-6; // degrees
+        if (!mid.jump && old.F_res > 0 && mid.F_res > 0 && mid.alpha > old.alpha + resolution &&
+            mid.alpha > now.alpha + resolution)
+          first_alpha_maximum = mid;
+      }
+    b = first_alpha_maximum && first_alpha_maximum->step <= c->step ? first_alpha_maximum :
+                                                                      adhesion_leaves;
   }
 } // namespace spatula

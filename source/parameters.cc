@@ -694,10 +694,14 @@ namespace spatula
                         "Pseudo-time steps allowed for one jump (>= 1).");
       prm.declare_entry(
         "Detached fraction",
-        "0.01",
+        "0.05",
         Double(),
         "The strip counts as detached when |Pi_a| falls below this fraction "
-        "of the initial adhesion energy |Pi_a0|. In (0, 1).");
+        "of the initial adhesion energy |Pi_a0|. In (0, 1). The snap-off can "
+        "leave a remnant of a few nm at the pad's free end holding a small "
+        "force (about 2 % of |Pi_a0| for Type III at 60 deg); the last "
+        "attached state before the snap keeps about 7 % (Type I), so the "
+        "threshold lies between the two.");
       prm.leave_subsection();
     }
 

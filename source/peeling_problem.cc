@@ -691,23 +691,17 @@ namespace spatula
             if (attempt.newton.converged)
               candidate = judge(attempt.u);
             // A converged step may still have leapt over an instability:
-            // it then releases energy that a quasi-static step cannot.
-            const bool jumped =
-              attempt.newton.converged && std::abs(candidate.released) > jump_energy;
+            // it then releases energy that a quasi-static step cannot, or,
+            // when the pad slides during the snap and friction books that
+            // energy, it lands detached; either way d must be bracketed.
+            const bool jumped = attempt.newton.converged &&
+                                (std::abs(candidate.released) > jump_energy || candidate.detached);
 
             if (attempt.newton.converged && !jumped)
               {
                 accept(attempt, candidate, next, ds, cuts, false);
                 cuts = 0;
                 control.succeeded(attempt.newton.iterations);
-                // Peeled off without a snap: the last state in contact is d.
-                if (candidate.detached && records.back().contact_length == 0.)
-                  {
-                    events.d          = records[records.size() - 2];
-                    events.e          = records.back();
-                    events.alpha_star = events.d->alpha;
-                    done              = true;
-                  }
                 continue;
               }
 
@@ -776,7 +770,9 @@ namespace spatula
               write_vtu(records.back(), u, friction ? &friction->history : nullptr);
             cuts                 = 0;
             jump.detached        = candidate.detached;
-            jump.energy_released = W_visc - before.W_visc;
+            jump.energy_released =
+              attempt.newton.converged && jump.pseudo_steps == 0 ? candidate.released :
+                                                                   W_visc - before.W_visc;
             const StepRecord &after     = records.back();
             jump.adhesion_energy_change = after.Pi_a - at_instability.Pi_a;
             summary.jumps.push_back(jump);

@@ -57,12 +57,13 @@ namespace spatula
     double       eigenvalue_ratio = 0.;
     bool         detached = false;
 
-    /// A real limit point has a (nearly) singular tangent; where it does
-    /// not, Newton failed for other reasons (stick/slip switching) and the
-    /// continuation only traversed a solver failure.
+    /// A real limit point has a (nearly) singular tangent, or one that has
+    /// already turned indefinite; where it has not, Newton failed for other
+    /// reasons (stick/slip switching) and the continuation only traversed a
+    /// solver failure.
     bool limit_point() const
     {
-      return std::abs(eigenvalue_ratio) < 1e-2;
+      return eigenvalue_ratio < 1e-2;
     }
   };
 
@@ -70,6 +71,9 @@ namespace spatula
   struct PeelingEvents
   {
     std::optional<StepRecord> b, c, d, e;
+    /// The two signs of b: the first local maximum of alpha, and Pi_a
+    /// leaving -Pi_a0 (by 0.1 %).
+    std::optional<StepRecord> first_alpha_maximum, adhesion_leaves;
 
     /// alpha at d, and its change against d found with twice the final step.
     double alpha_star        = 0.;

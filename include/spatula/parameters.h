@@ -153,7 +153,7 @@ namespace spatula
       double       pseudo_step_length = 0.5;
       double       initial_push       = 0.01;
       unsigned int max_pseudo_steps   = 400;
-      double       detached_fraction  = 0.01;
+      double       detached_fraction  = 0.05;
 
       static void declare(dealii::ParameterHandler &prm);
       void        parse(dealii::ParameterHandler &prm);
