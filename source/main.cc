@@ -4,6 +4,8 @@
 #include <spatula/peeling_problem.h>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -83,6 +85,28 @@ int main(int argc, char **argv)
       std::cerr << "spatula: error: " << e.what() << std::endl;
       return 2;
     }
+
+  // Found out now, not after the first load steps.
+  {
+    const std::string &dir = prm.output.directory;
+    std::error_code    ec;
+    std::filesystem::create_directories(dir, ec);
+    bool writable = !ec && std::filesystem::is_directory(dir);
+    if (writable)
+      {
+        const std::string probe = dir + "/.spatula-write-test";
+        writable                = static_cast<bool>(std::ofstream(probe));
+        std::error_code ignored;
+        std::filesystem::remove(probe, ignored);
+      }
+    if (!writable)
+      {
+        std::cerr << "spatula: error: entry 'Output/Directory' = '" << dir
+                  << "' cannot be written (" << (ec ? ec.message() : "permission denied")
+                  << "); allowed: a directory that can be created and written\n";
+        return 2;
+      }
+  }
 
   if (prm.loading.type == spatula::Parameters::LoadingType::III &&
       prm.loading.peeling_angle != prm.loading.shaft_angle)
