@@ -19,7 +19,7 @@ Each group runs the Cartesian product of its "vary" lists; "name" names the
 output directory of each scene ({Entry} is replaced by its value). Scenes run
 concurrently (-j, default: all cores), each with one assembly thread and one
 BLAS thread, so processes x threads never exceed the cores. A scene whose
-summary.json exists and is not "failed" is skipped, so an interrupted sweep
+summary.json exists and is neither "failed" nor "interrupted" is skipped, so an interrupted sweep
 resumes where it stopped. One line is printed per finished scene.
 
 Spreading a sweep over machines: every scene has a fixed index in the
@@ -74,7 +74,7 @@ def format_value(v):
 def complete(directory):
     try:
         with open(os.path.join(directory, "summary.json")) as f:
-            return json.load(f).get("status") not in (None, "failed")
+            return json.load(f).get("status") not in (None, "failed", "interrupted")
     except (OSError, ValueError):
         return False
 

@@ -1,5 +1,6 @@
 #include <deal.II/base/multithread_info.h>
 
+#include <spatula/interrupt.h>
 #include <spatula/parameters.h>
 #include <spatula/peeling_problem.h>
 
@@ -18,8 +19,9 @@ namespace
     "\n"
     "Runs one peeling scene. Every entry not in SCENE.prm keeps its default,\n"
     "the reference study (Gouravaraju, Sauer & Gautam 2021); --set overrides\n"
-    "entries after the file is read. Exit status: 0 run complete, 1 the run\n"
-    "failed numerically, 2 bad input.\n";
+    "entries after the file is read. SIGINT (Ctrl-C) or SIGTERM stops after\n"
+    "the current load step with complete outputs. Exit status: 0 run complete,\n"
+    "1 the run failed numerically, 2 bad input, 3 interrupted.\n";
 }
 
 int main(int argc, char **argv)
@@ -119,9 +121,12 @@ int main(int argc, char **argv)
 
   try
     {
+      spatula::interrupt::install();
       spatula::PeelingProblem<2> problem(prm);
       const auto                 summary = problem.run();
-      return summary.status == "failed" ? 1 : 0;
+      return summary.status == "failed"      ? 1 :
+             summary.status == "interrupted" ? 3 :
+                                               0;
     }
   catch (const std::exception &e)
     {

@@ -2,6 +2,7 @@
 
 #include <spatula/output.h>
 #include <spatula/peeling_problem.h>
+#include <spatula/interrupt.h>
 
 #include <algorithm>
 #include <chrono>
@@ -681,6 +682,15 @@ namespace spatula
 
         while (!done && level.parameter() < end_of_stage * (1. - 1e-14))
           {
+            if (interrupt::requested)
+              {
+                summary.status  = "interrupted";
+                summary.message = std::string("stopped by signal ") +
+                                  std::to_string(interrupt::requested) + " after step " +
+                                  std::to_string(records.size() - 1);
+                done = true;
+                break;
+              }
             const double ds   = std::min(control.size(), end_of_stage - level.parameter());
             const Level  next = load_path.advanced(level, ds);
             // The active-set fallback is dear; it is kept for steps that may

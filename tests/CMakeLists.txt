@@ -10,3 +10,7 @@ add_test(NAME spatula/bad_input
 # The study's sweep runner and report generator on a small sweep.
 add_test(NAME spatula/study_pipeline
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/study_pipeline.sh ${CMAKE_SOURCE_DIR})
+
+# SIGINT stops a run cleanly after its current step.
+add_test(NAME spatula/interrupt
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})
