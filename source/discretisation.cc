@@ -103,6 +103,23 @@ namespace spatula
   }
 
   template <int dim>
+  std::pair<Point<dim>, unsigned int>
+  Discretisation<dim>::locate(const types::global_dof_index i) const
+  {
+    std::map<types::global_dof_index, Point<dim>> support;
+    DoFTools::map_dofs_to_support_points(MappingQ1<dim>(), dof_handler, support);
+    std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        cell->get_dof_indices(dofs);
+        for (unsigned int k = 0; k < dofs.size(); ++k)
+          if (dofs[k] == i)
+            return {support[i], fe.system_to_component_index(k).first};
+      }
+    return {support[i], 0};
+  }
+
+  template <int dim>
   void Discretisation<dim>::collect_grip_dofs()
   {
     std::map<types::global_dof_index, Point<dim>> support;

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <random>
 
 namespace spatula
@@ -547,6 +548,27 @@ namespace spatula
   }
 
   template <int dim>
+  std::string PeelingProblem<dim>::diagnose(const Attempt &a, const double ds) const
+  {
+    std::ostringstream why;
+    why << std::setprecision(3) << "last step " << ds << ", residual max-norm per iteration";
+    for (const double r : a.newton.residual_history)
+      why << ' ' << r;
+    Vector<double> R;
+    if (!assembly.residual(a.u, R))
+      return why.str() + "; the residual cannot be evaluated there (inverted cells)";
+    constraints.condense(R);
+    unsigned int largest = 0;
+    for (unsigned int i = 0; i < R.size(); ++i)
+      if (std::abs(R(i)) > std::abs(R(largest)))
+        largest = i;
+    const auto [X, component] = disc.locate(largest);
+    why << "; largest residual " << R(largest) << " at (" << X[0] << ", " << X[1]
+        << ") nm (reference), component " << "xyz"[component];
+    return why.str();
+  }
+
+  template <int dim>
   StepRecord PeelingProblem<dim>::observe() const
   {
     Vector<double> R;
@@ -743,6 +765,7 @@ namespace spatula
             Level target = next;
             if (!attempt.newton.converged)
               {
+                const std::string why = diagnose(attempt, ds);
                 target = load_path.advanced(level,
                                             std::min(std::max(ds, prm.step_control.jump_step * scale),
                                                      end_of_stage - level.parameter()));
@@ -756,7 +779,8 @@ namespace spatula
                                       std::to_string(level.parameter()) +
                                       (prm.continuation.enabled ?
                                          " and continuation could not pass it" :
-                                         " and Continuation/Enabled = false");
+                                         " and Continuation/Enabled = false") +
+                                      "; " + why;
                     done = true;
                     break;
                   }

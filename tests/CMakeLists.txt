@@ -14,3 +14,7 @@ add_test(NAME spatula/study_pipeline
 # SIGINT stops a run cleanly after its current step.
 add_test(NAME spatula/interrupt
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})
+
+# A failed run says where and why.
+add_test(NAME spatula/failure_report
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/failure_report.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})

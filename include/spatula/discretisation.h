@@ -83,6 +83,11 @@ namespace spatula
     /// The x-dof of the corner P (left end of the pad).
     dealii::types::global_dof_index corner_P_dof;
 
+    /// Reference position of a dof's support point and its component, for
+    /// diagnostics (rebuilt on every call: failures are rare).
+    std::pair<dealii::Point<dim>, unsigned int>
+    locate(const dealii::types::global_dof_index i) const;
+
   private:
     void make_mesh();
     void collect_pad_points();

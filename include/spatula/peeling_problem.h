@@ -136,6 +136,9 @@ namespace spatula
                 const unsigned int cuts,
                 const bool         jump);
     bool     pass_instability(const Level &next, Jump &jump, Attempt &end, Candidate &c);
+    /// Why a step failed: its size, the residual history of its Newton
+    /// solve and where the largest residual sits.
+    std::string diagnose(const Attempt &a, double ds) const;
     Snapshot snapshot() const;
     void     restore(const Snapshot &s);
 
