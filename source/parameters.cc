@@ -571,7 +571,9 @@ namespace spatula
       prm.declare_entry("Adaptive refinement",
                         "false",
                         Bool(),
-                        "Refine near the peel front as it moves.");
+                        "Refine near the peel front as it moves. Not "
+                        "implemented yet: only false is accepted; refine "
+                        "uniformly with the cell counts.");
       prm.leave_subsection();
     }
 
@@ -584,6 +586,10 @@ namespace spatula
       pad_quadrature_points = prm.get_integer("Pad quadrature points");
       adaptive_refinement   = prm.get_bool("Adaptive refinement");
       prm.leave_subsection();
+      if (adaptive_refinement)
+        throw InputError("entry 'Mesh/Adaptive refinement' = true is not implemented yet; "
+                         "allowed: false (refine uniformly with 'Mesh/Cells along length' "
+                         "and 'Mesh/Cells through height')");
     }
 
     void Solver::declare(ParameterHandler &prm)

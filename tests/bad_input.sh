@@ -87,6 +87,7 @@ expect "--set unknown entry" "no entry 'Geometry/Heigth'" -- --set "Geometry/Hei
 expect "--set bad value" "'Friction/s_cut'.*allowed: a value in \[0, 1\]" -- --set "Friction/s_cut=2" empty.prm
 expect "--set without =" "expected \"Subsection/Entry=value\"" -- --set "Geometry/Height" empty.prm
 expect "no scene" "no scene file given" --
+expect "adaptivity not implemented" "'Mesh/Adaptive refinement' = true is not implemented yet; allowed: false" -- --set "Mesh/Adaptive refinement=true" empty.prm
 touch "$work/afile"
 expect "unwritable output directory" "'Output/Directory' = 'afile/out' cannot be written \(Not a directory\); allowed: a directory that can be created and written" -- --set "Output/Directory=afile/out" empty.prm
 
