@@ -496,6 +496,16 @@ namespace spatula
         "step minus the change of stored energy and the friction dissipation. "
         "Such a step is cut like a failed one, so that no instability is "
         "stepped over unrecorded.");
+      prm.declare_entry(
+        "Jump peel rate",
+        "10",
+        Double(),
+        "A converged step also counts as a jump when it changes Pi_a more than "
+        "this factor (> 1) times as fast, per unit load, as the step before "
+        "(plus the jump energy): when the pad slides, friction books the "
+        "energy a local snap releases, and only the sudden loss of contact "
+        "shows it. Such a leap would land on another branch of the "
+        "path-dependent friction problem.");
       prm.leave_subsection();
     }
 
@@ -511,6 +521,7 @@ namespace spatula
       rotation_step   = prm.get_double("Rotation step");
       jump_step       = prm.get_double("Jump step");
       jump_energy     = prm.get_double("Jump energy");
+      jump_peel_rate  = prm.get_double("Jump peel rate");
       prm.leave_subsection();
       require(initial_step > 0,
               "Step control/Initial step",
@@ -536,6 +547,10 @@ namespace spatula
               "Step control/Rotation step",
               rotation_step,
               "an increment > 0 degrees");
+      require(jump_peel_rate > 1,
+              "Step control/Jump peel rate",
+              jump_peel_rate,
+              "a factor > 1");
       require(jump_energy > 0,
               "Step control/Jump energy",
               jump_energy,

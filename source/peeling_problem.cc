@@ -325,6 +325,7 @@ namespace spatula
       for (unsigned int q = 0; q < x.size(); ++q)
         Pa += w * disc.pad.weight[q] * adhesion->energy(q, x[q]);
     c.released = W - (c.stored_energy - current_stored_energy) - D;
+    c.Pi_a     = Pa;
     c.detached = adhesion && std::abs(Pa) < prm.continuation.detached_fraction * std::abs(Pi_a0);
     return c;
   }
@@ -699,6 +700,8 @@ namespace spatula
         const double jump_energy  = prm.step_control.jump_energy * std::abs(Pi_a0);
 
         bool         bracketing_snap = false;
+        // |dPi_a/dload| of the last quasi-static step of this stage; none yet.
+        double       peel_rate       = -1.;
         unsigned int cuts            = 0;
         std::vector<std::pair<double, double>> failures; // step size, alpha before
 
@@ -726,11 +729,15 @@ namespace spatula
             // it then releases energy that a quasi-static step cannot, or,
             // when the pad slides during the snap and friction books that
             // energy, it lands detached; either way d must be bracketed.
-            const bool jumped = attempt.newton.converged &&
-                                (std::abs(candidate.released) > jump_energy || candidate.detached);
+            const bool jumped =
+              attempt.newton.converged &&
+              (std::abs(candidate.released) > jump_energy || candidate.detached ||
+               (peel_rate >= 0. && std::abs(candidate.Pi_a - records.back().Pi_a) >
+                                     jump_energy + prm.step_control.jump_peel_rate * peel_rate * ds));
 
             if (attempt.newton.converged && !jumped)
               {
+                peel_rate = std::abs(candidate.Pi_a - records.back().Pi_a) / ds;
                 accept(attempt, candidate, next, ds, cuts, false);
                 cuts = 0;
                 control.succeeded(attempt.newton.iterations);
@@ -831,6 +838,7 @@ namespace spatula
             bracketing_snap = false;
             failures.clear();
             control.restart(initial);
+            peel_rate = -1.;
           }
         if (done)
           break;

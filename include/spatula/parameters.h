@@ -109,6 +109,7 @@ namespace spatula
       double       rotation_step     = 1.;
       double       jump_step         = 1e-2;
       double       jump_energy       = 1e-3;
+      double       jump_peel_rate    = 10.;
 
       static void declare(dealii::ParameterHandler &prm);
       void        parse(dealii::ParameterHandler &prm);

@@ -91,6 +91,7 @@ namespace spatula
       double                 stored_energy = 0.;
       /// External work minus stored energy change and friction dissipation.
       double                 released = 0.;
+      double                 Pi_a     = 0.;
       bool                   detached = false;
     };
 
