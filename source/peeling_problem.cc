@@ -772,14 +772,16 @@ namespace spatula
             Level target = next;
             if (!attempt.newton.converged)
               {
-                const std::string why = diagnose(attempt, ds);
                 target = load_path.advanced(level,
                                             std::min(std::max(ds, prm.step_control.jump_step * scale),
                                                      end_of_stage - level.parameter()));
+                // The failed attempt is kept for the diagnosis.
+                Attempt passed;
                 if (!prm.continuation.enabled ||
-                    !pass_instability(target, jump, attempt, candidate))
+                    !pass_instability(target, jump, passed, candidate))
                   {
                     restore(before);
+                    const std::string why = diagnose(attempt, ds);
                     summary.status  = "failed";
                     summary.message = std::string("Newton failed at the smallest step at ") +
                                       (rotating ? "theta_sh = " : "ubar = ") +
@@ -791,6 +793,7 @@ namespace spatula
                     done = true;
                     break;
                   }
+                attempt = std::move(passed);
               }
             if (candidate.detached && !control.at_minimum())
               {

@@ -7,9 +7,7 @@
 // energy balance within 0.5 % of W_ext, and alpha* independent of the step
 // limit within 0.02 degrees.
 
-#include <spatula/peeling_problem.h>
-
-#include "tests.h"
+#include "coarse_run.h"
 
 #include <cmath>
 #include <string>
@@ -32,11 +30,9 @@ namespace testing
                                       const std::vector<std::string> &overrides,
                                       const double                    maximum_step)
   {
-    std::vector<std::string> o = {"Mesh/Cells along length=60", "Mesh/Cells through height=3",
-                                  "Step control/Maximum step=" + std::to_string(maximum_step)};
+    std::vector<std::string> o = {"Step control/Maximum step=" + std::to_string(maximum_step)};
     o.insert(o.end(), overrides.begin(), overrides.end());
-    spatula::PeelingProblem<2> problem(scene("output-" + name, o));
-    return problem.run();
+    return coarse_run(name, o);
   }
 
   /// Run a case with two step limits and check what every hard case must

@@ -2,34 +2,21 @@
 // theta_sh = 0 is Type I at 90 degrees, and Type II at theta_sh = 90 is
 // Type III at 90 degrees.
 
-#include <spatula/peeling_problem.h>
-
-#include "tests.h"
+#include "coarse_run.h"
 
 #include <cmath>
 
-namespace
-{
-  spatula::RunSummary run(const std::string &name, const std::vector<std::string> &loading)
-  {
-    std::vector<std::string> o = {"Mesh/Cells along length=60", "Mesh/Cells through height=3"};
-    o.insert(o.end(), loading.begin(), loading.end());
-    spatula::PeelingProblem<2> problem(testing::scene("output-" + name, o));
-    return problem.run();
-  }
-} // namespace
-
 int main()
 {
-  const auto I90   = run("I-90", {"Loading/Type=I", "Loading/Peeling angle=90"});
-  const auto II0   = run("II-0", {"Loading/Type=II", "Loading/Shaft angle=0"});
+  const auto I90   = testing::coarse_run("I-90", {"Loading/Type=I", "Loading/Peeling angle=90"});
+  const auto II0   = testing::coarse_run("II-0", {"Loading/Type=II", "Loading/Shaft angle=0"});
   testing::check(I90.events.d && II0.events.d &&
                    std::abs(I90.events.alpha_star - II0.events.alpha_star) < 1e-2,
                  "Type II at theta_sh = 0 gives the alpha* of Type I at 90 degrees (0.01)",
                  testing::values(I90.events.alpha_star, II0.events.alpha_star));
 
-  const auto II90  = run("II-90", {"Loading/Type=II", "Loading/Shaft angle=90"});
-  const auto III90 = run("III-90", {"Loading/Type=III", "Loading/Shaft angle=90"});
+  const auto II90  = testing::coarse_run("II-90", {"Loading/Type=II", "Loading/Shaft angle=90"});
+  const auto III90 = testing::coarse_run("III-90", {"Loading/Type=III", "Loading/Shaft angle=90"});
   testing::check(II90.events.d && III90.events.d &&
                    std::abs(II90.events.alpha_star - III90.events.alpha_star) < 1e-2,
                  "Type II at theta_sh = 90 gives the alpha* of Type III at 90 degrees (0.01)",

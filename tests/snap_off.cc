@@ -5,27 +5,14 @@
 // (the critical angle does not depend on the loading) instead of the angle
 // at which the remnant finally lets go.
 
-#include <spatula/peeling_problem.h>
-
-#include "tests.h"
+#include "coarse_run.h"
 
 #include <cmath>
 
-namespace
-{
-  spatula::RunSummary run(const std::string &name, const std::vector<std::string> &loading)
-  {
-    std::vector<std::string> o = {"Mesh/Cells along length=60", "Mesh/Cells through height=3"};
-    o.insert(o.end(), loading.begin(), loading.end());
-    spatula::PeelingProblem<2> problem(testing::scene("output-" + name, o));
-    return problem.run();
-  }
-} // namespace
-
 int main()
 {
-  const auto III = run("III-60", {"Loading/Type=III", "Loading/Shaft angle=60"});
-  const auto I   = run("I-30", {"Loading/Type=I", "Loading/Peeling angle=30"});
+  const auto III = testing::coarse_run("III-60", {"Loading/Type=III", "Loading/Shaft angle=60"});
+  const auto I   = testing::coarse_run("I-30", {"Loading/Type=I", "Loading/Peeling angle=30"});
   const auto &ev = III.events;
   testing::check(III.status == "detached" && ev.d && ev.e && !III.jumps.empty() &&
                    III.jumps.back().detached && III.jumps.back().limit_point(),
