@@ -20,7 +20,8 @@ output directory of each scene ({Entry} is replaced by its value). Scenes run
 concurrently (-j, default: all cores), each with one assembly thread and one
 BLAS thread, so processes x threads never exceed the cores. A scene whose
 summary.json exists and is neither "failed" nor "interrupted" is skipped, so an interrupted sweep
-resumes where it stopped. One line is printed per finished scene.
+resumes where it stopped, a killed scene from its checkpoint (spatula --resume).
+One line is printed per finished scene.
 
 Spreading a sweep over machines: every scene has a fixed index in the
 expanded list; --shard K/N runs the scenes whose index is K mod N (K from 0).
@@ -88,9 +89,17 @@ def run_scene(spatula, base, directory, overrides):
     env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
     start = time.time()
     os.makedirs(directory, exist_ok=True)
-    with open(os.path.join(directory, "run.log"), "w") as log:
-        status = subprocess.call(command, stdout=log, stderr=subprocess.STDOUT, env=env,
-                                 cwd=TOP)
+    # A killed or interrupted scene goes on from its checkpoint; one that
+    # cannot (a checkpoint of another scene, say: exit status 2) starts anew.
+    status = 2
+    if os.path.exists(os.path.join(directory, "checkpoint.bin")):
+        with open(os.path.join(directory, "run.log"), "a") as log:
+            status = subprocess.call(command + ["--resume"], stdout=log,
+                                     stderr=subprocess.STDOUT, env=env, cwd=TOP)
+    if status == 2:
+        with open(os.path.join(directory, "run.log"), "w") as log:
+            status = subprocess.call(command, stdout=log, stderr=subprocess.STDOUT, env=env,
+                                     cwd=TOP)
     return status, time.time() - start
 
 

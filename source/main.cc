@@ -14,14 +14,16 @@
 namespace
 {
   const char *usage =
-    "usage: spatula [--set \"Subsection/Entry=value\"]... [--threads N] SCENE.prm\n"
+    "usage: spatula [--set \"Subsection/Entry=value\"]... [--threads N] [--resume] SCENE.prm\n"
     "       spatula --print-parameters\n"
     "\n"
     "Runs one peeling scene. Every entry not in SCENE.prm keeps its default,\n"
     "the reference study (Gouravaraju, Sauer & Gautam 2021); --set overrides\n"
     "entries after the file is read. SIGINT (Ctrl-C) or SIGTERM stops after\n"
-    "the current load step with complete outputs. Exit status: 0 run complete,\n"
-    "1 the run failed numerically, 2 bad input, 3 interrupted.\n";
+    "the current load step with complete outputs and a checkpoint; --resume\n"
+    "goes on from the checkpoint in Output/Directory (written every\n"
+    "Output/Checkpoint interval steps) with the same scene. Exit status:\n"
+    "0 run complete, 1 the run failed numerically, 2 bad input, 3 interrupted.\n";
 }
 
 int main(int argc, char **argv)
@@ -29,6 +31,7 @@ int main(int argc, char **argv)
   std::string              scene;
   std::vector<std::string> overrides;
   unsigned int             threads = 0;
+  bool                     resume  = false;
 
   for (int i = 1; i < argc; ++i)
     {
@@ -43,6 +46,8 @@ int main(int argc, char **argv)
           std::cout << usage;
           return 0;
         }
+      else if (arg == "--resume")
+        resume = true;
       else if (arg == "--set" && i + 1 < argc)
         overrides.emplace_back(argv[++i]);
       else if (arg == "--threads" && i + 1 < argc)
@@ -123,10 +128,15 @@ int main(int argc, char **argv)
     {
       spatula::interrupt::install();
       spatula::PeelingProblem<2> problem(prm);
-      const auto                 summary = problem.run();
+      const auto                 summary = problem.run(resume);
       return summary.status == "failed"      ? 1 :
              summary.status == "interrupted" ? 3 :
                                                0;
+    }
+  catch (const spatula::InputError &e)
+    {
+      std::cerr << "spatula: error: " << e.what() << std::endl;
+      return 2;
     }
   catch (const std::exception &e)
     {

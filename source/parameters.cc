@@ -769,6 +769,13 @@ namespace spatula
                         "Write solution-NNNNN.vtu (bulk) and pad-NNNNN.vtu "
                         "(contact) every this many converged steps, plus the "
                         "events; 0 = no VTU output.");
+      prm.declare_entry("Checkpoint interval",
+                        "25",
+                        Integer(0),
+                        "Write checkpoint.bin every this many converged steps "
+                        "and when a signal stops the run; `spatula --resume "
+                        "SCENE.prm` goes on from it as if the run had not "
+                        "stopped. Removed when the run ends. 0 = none.");
       prm.declare_entry("Verbose",
                         "true",
                         Bool(),
@@ -786,6 +793,7 @@ namespace spatula
       prm.enter_subsection("Output");
       directory    = prm.get("Directory");
       vtu_interval = prm.get_integer("VTU interval");
+      checkpoint_interval = prm.get_integer("Checkpoint interval");
       verbose      = prm.get_bool("Verbose");
       timings      = prm.get_bool("Timings");
       prm.leave_subsection();

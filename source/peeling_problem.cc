@@ -1,5 +1,6 @@
 #include <deal.II/base/utilities.h>
 
+#include <spatula/checkpoint.h>
 #include <spatula/output.h>
 #include <spatula/peeling_problem.h>
 #include <spatula/interrupt.h>
@@ -667,29 +668,56 @@ namespace spatula
   }
 
   template <int dim>
-  RunSummary PeelingProblem<dim>::run()
+  RunSummary PeelingProblem<dim>::run(const bool resume)
   {
-    const auto start = std::chrono::steady_clock::now();
+    run_start = std::chrono::steady_clock::now();
     std::filesystem::create_directories(prm.output.directory);
+    const std::string checkpoint_file = prm.output.directory + "/checkpoint.bin";
+    vtu_writer = std::make_unique<VtuWriter>(prm.output.directory);
+    Stepping st;
+    // Read before history.csv is started anew.
+    if (resume)
+      {
+        Checkpoint c = Checkpoint::read(checkpoint_file);
+        transfer(c, st);
+      }
     history_writer = std::make_unique<HistoryWriter>(prm.output.directory + "/history.csv");
-    vtu_writer     = std::make_unique<VtuWriter>(prm.output.directory);
-    history_writer->write(records.front());
     summary.n_dofs = disc.dof_handler.n_dofs();
     summary.Pi_a0  = Pi_a0;
-    current_stored_energy = stored_energy(u);
-
-    level.stage = load_path.stages().front();
-    factorize_tangent(u, level);
-    initial_eigenvalue         = smallest_eigenvalue();
-    summary.initial_eigenvalue = initial_eigenvalue;
-
-    auto &events = summary.events;
-    bool  done   = false;
-    for (const auto stage : load_path.stages())
+    if (resume)
       {
-        level.stage = stage;
+        // The rows the stopped run wrote after its checkpoint are dropped.
+        for (const auto &r : records)
+          history_writer->write(r);
+        if (prm.output.verbose)
+          std::cout << "resumed from " << checkpoint_file << " after step "
+                    << records.size() - 1 << std::endl;
+      }
+    else
+      {
+        history_writer->write(records.front());
+        current_stored_energy = stored_energy(u);
+        level.stage           = load_path.stages().front();
         factorize_tangent(u, level);
-        update_velocity();
+        initial_eigenvalue         = smallest_eigenvalue();
+        summary.initial_eigenvalue = initial_eigenvalue;
+      }
+    unsigned int last_checkpoint = records.size() - 1;
+
+    auto      &events = summary.events;
+    bool       done   = false;
+    const auto stages   = load_path.stages();
+    bool       resuming = resume;
+    for (; st.stage < stages.size(); ++st.stage)
+      {
+        const auto stage = stages[st.stage];
+        // A resumed stage keeps the predictor of the step it stopped after.
+        if (!resuming)
+          {
+            level.stage = stage;
+            factorize_tangent(u, level);
+            update_velocity();
+          }
 
         const bool   rotating = stage == LoadPath<dim>::Stage::rotate;
         const double scale =
@@ -698,12 +726,15 @@ namespace spatula
         StepControl  control(prm.step_control, initial, scale);
         const double end_of_stage = load_path.end_of(stage);
         const double jump_energy  = prm.step_control.jump_energy * std::abs(Pi_a0);
-
-        bool         bracketing_snap = false;
-        // |dPi_a/dload| of the last quasi-static step of this stage; none yet.
-        double       peel_rate       = -1.;
-        unsigned int cuts            = 0;
-        std::vector<std::pair<double, double>> failures; // step size, alpha before
+        if (resuming)
+          control.resume(st.control);
+        else
+          {
+            const unsigned int this_stage = st.stage;
+            st                            = Stepping();
+            st.stage                      = this_stage;
+          }
+        resuming = false;
 
         while (!done && level.parameter() < end_of_stage * (1. - 1e-14))
           {
@@ -713,14 +744,26 @@ namespace spatula
                 summary.message = std::string("stopped by signal ") +
                                   std::to_string(interrupt::requested) + " after step " +
                                   std::to_string(records.size() - 1);
+                if (prm.output.checkpoint_interval > 0)
+                  {
+                    st.control = control.state();
+                    write_checkpoint(st);
+                  }
                 done = true;
                 break;
+              }
+            if (prm.output.checkpoint_interval > 0 &&
+                records.size() - 1 >= last_checkpoint + prm.output.checkpoint_interval)
+              {
+                st.control = control.state();
+                write_checkpoint(st);
+                last_checkpoint = records.size() - 1;
               }
             const double ds   = std::min(control.size(), end_of_stage - level.parameter());
             const Level  next = load_path.advanced(level, ds);
             // The active-set fallback is dear; it is kept for steps that may
             // not be cut any further.
-            const bool last_resort = bracketing_snap ? control.at_minimum() : control.at_jump_size();
+            const bool last_resort = st.bracketing_snap ? control.at_minimum() : control.at_jump_size();
             Attempt attempt = solve_from(predict(next, ds), next, 0., nullptr, 0, last_resort);
             Candidate    candidate;
             if (attempt.newton.converged)
@@ -732,23 +775,23 @@ namespace spatula
             const bool jumped =
               attempt.newton.converged &&
               (std::abs(candidate.released) > jump_energy || candidate.detached ||
-               (peel_rate >= 0. && std::abs(candidate.Pi_a - records.back().Pi_a) >
-                                     jump_energy + prm.step_control.jump_peel_rate * peel_rate * ds));
+               (st.peel_rate >= 0. && std::abs(candidate.Pi_a - records.back().Pi_a) >
+                                     jump_energy + prm.step_control.jump_peel_rate * st.peel_rate * ds));
 
             if (attempt.newton.converged && !jumped)
               {
-                peel_rate = std::abs(candidate.Pi_a - records.back().Pi_a) / ds;
-                accept(attempt, candidate, next, ds, cuts, false);
-                cuts = 0;
+                st.peel_rate = std::abs(candidate.Pi_a - records.back().Pi_a) / ds;
+                accept(attempt, candidate, next, ds, st.cuts, false);
+                st.cuts = 0;
                 control.succeeded(attempt.newton.iterations);
                 continue;
               }
 
-            ++cuts;
+            ++st.cuts;
             ++summary.n_step_cuts;
             summary.n_failed_iterations += attempt.newton.iterations;
-            failures.emplace_back(ds, records.back().alpha);
-            if (bracketing_snap ? !control.at_minimum() : !control.at_jump_size())
+            st.failures.emplace_back(ds, records.back().alpha);
+            if (st.bracketing_snap ? !control.at_minimum() : !control.at_jump_size())
               {
                 control.cut();
                 continue;
@@ -799,7 +842,7 @@ namespace spatula
               {
                 // The snap-off: go back and bracket d with the smallest steps.
                 restore(before);
-                bracketing_snap = true;
+                st.bracketing_snap = true;
                 control.cut();
                 continue;
               }
@@ -808,11 +851,11 @@ namespace spatula
             if (candidate.detached && prm.output.vtu_interval > 0 &&
                 at_instability.step % prm.output.vtu_interval != 0)
               write_vtu(at_instability, before.u, before.history.get());
-            accept(attempt, candidate, target, target.parameter() - from.parameter(), cuts, true);
+            accept(attempt, candidate, target, target.parameter() - from.parameter(), st.cuts, true);
             if (candidate.detached && prm.output.vtu_interval > 0 &&
                 records.back().step % prm.output.vtu_interval != 0)
               write_vtu(records.back(), u, friction ? &friction->history : nullptr);
-            cuts                 = 0;
+            st.cuts                 = 0;
             jump.detached        = candidate.detached;
             jump.energy_released =
               attempt.newton.converged && jump.pseudo_steps == 0 ? candidate.released :
@@ -829,7 +872,7 @@ namespace spatula
                 events.eigenvalue_ratio_at_d = jump.eigenvalue_ratio;
                 // alpha* as found with the next larger final step
                 double coarser = 0.;
-                for (const auto &[size, alpha] : failures)
+                for (const auto &[size, alpha] : st.failures)
                   if (size > ds * (1. + 1e-9) && (coarser == 0. || size <= coarser))
                     {
                       coarser                  = size;
@@ -838,10 +881,10 @@ namespace spatula
                 events.e = after;
                 done     = true;
               }
-            bracketing_snap = false;
-            failures.clear();
+            st.bracketing_snap = false;
+            st.failures.clear();
             control.restart(initial);
-            peel_rate = -1.;
+            st.peel_rate = -1.;
           }
         if (done)
           break;
@@ -852,9 +895,78 @@ namespace spatula
     if (events.d && !events.e)
       events.e = records.back();
     summary.wall_time =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      earlier_wall_time +
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+    if (summary.status != "interrupted")
+      std::filesystem::remove(checkpoint_file);
     finish();
     return summary;
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::transfer(Checkpoint &c, Stepping &s)
+  {
+    // What the checkpoint was written for, checked before anything is read.
+    std::string  scene  = prm.json;
+    unsigned int n_dofs = disc.dof_handler.n_dofs();
+    c.transfer(scene);
+    c.transfer(n_dofs);
+    if (c.loading())
+      {
+        require_same_scene(scene, prm.json);
+        if (n_dofs != disc.dof_handler.n_dofs())
+          throw InputError("--resume: the checkpoint has " + std::to_string(n_dofs) +
+                           " dofs, the scene " + std::to_string(disc.dof_handler.n_dofs()));
+      }
+
+    c.transfer(s.stage);
+    c.transfer(s.control);
+    c.transfer(s.bracketing_snap);
+    c.transfer(s.peel_rate);
+    c.transfer(s.cuts);
+    c.transfer(s.failures);
+
+    c.transfer(u);
+    c.transfer(velocity);
+    c.transfer(residual_raw);
+    c.transfer(level);
+    c.transfer(grip_reaction);
+    if (friction)
+      {
+        c.transfer(friction->history.anchor);
+        c.transfer(friction->history.traction);
+        c.transfer(friction->history.state);
+      }
+    c.transfer(D_fric);
+    c.transfer(W_ext);
+    c.transfer(W_visc);
+    c.transfer(current_stored_energy);
+    c.transfer(initial_eigenvalue);
+    c.transfer(records);
+
+    c.transfer(summary.events);
+    c.transfer(summary.jumps);
+    c.transfer(summary.n_newton_iterations);
+    c.transfer(summary.n_step_cuts);
+    c.transfer(summary.n_failed_iterations);
+    c.transfer(summary.n_continuation_iterations);
+    c.transfer(summary.initial_eigenvalue);
+    c.transfer(summary.wall_time);
+    if (c.loading())
+      earlier_wall_time = summary.wall_time;
+    c.transfer(vtu_writer->listed());
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::write_checkpoint(Stepping s)
+  {
+    TimerOutput::Scope t(timer, "observables and output");
+    summary.wall_time = earlier_wall_time + std::chrono::duration<double>(
+                                              std::chrono::steady_clock::now() - run_start)
+                                              .count();
+    Checkpoint c;
+    transfer(c, s);
+    c.write(prm.output.directory + "/checkpoint.bin");
   }
 
   template <int dim>

@@ -18,3 +18,7 @@ add_test(NAME spatula/interrupt
 # A failed run says where and why.
 add_test(NAME spatula/failure_report
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/failure_report.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})
+
+# Killed or stopped runs resume from their checkpoint as if never stopped.
+add_test(NAME spatula/resume
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})

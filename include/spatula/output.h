@@ -58,6 +58,12 @@ namespace spatula
                const dealii::Vector<double> &u,
                const PadField              &pad);
 
+    /// The files listed in solution.pvd, which a resumed run carries over.
+    std::vector<std::pair<unsigned int, std::string>> &listed()
+    {
+      return records;
+    }
+
   private:
     const std::string                                directory;
     std::vector<std::pair<unsigned int, std::string>> records;

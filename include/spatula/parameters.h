@@ -164,6 +164,7 @@ namespace spatula
     {
       std::string  directory    = "output";
       unsigned int vtu_interval = 0;
+      unsigned int checkpoint_interval = 25;
       bool         verbose      = true;
       bool         timings      = true;
 

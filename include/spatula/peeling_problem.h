@@ -19,10 +19,12 @@
 #include <spatula/parameters.h>
 #include <spatula/step_control.h>
 
+#include <chrono>
 #include <memory>
 
 namespace spatula
 {
+  class Checkpoint;
   class HistoryWriter;
   class VtuWriter;
 
@@ -38,8 +40,9 @@ namespace spatula
     explicit PeelingProblem(const AllParameters &prm);
     ~PeelingProblem();
 
-    /// Load the strip until it detaches (or the load path ends).
-    RunSummary run();
+    /// Load the strip until it detaches (or the load path ends); with
+    /// resume, go on from the checkpoint in the output directory.
+    RunSummary run(bool resume = false);
 
     const Discretisation<dim> &discretisation() const
     {
@@ -104,6 +107,24 @@ namespace spatula
       std::unique_ptr<ContactHistory> history;
       double                          D_fric, W_ext, W_visc, stored_energy;
     };
+
+    /// Where the stepping through the stages stands between two steps.
+    struct Stepping
+    {
+      unsigned int       stage = 0;
+      StepControl::State control{};
+      /// Steps are being cut to the minimum to bracket the snap-off.
+      bool               bracketing_snap = false;
+      /// |dPi_a/dload| of the last quasi-static step of the stage; none yet.
+      double             peel_rate = -1.;
+      unsigned int       cuts      = 0;
+      /// The failed steps since the last jump: step size, alpha before.
+      std::vector<std::pair<double, double>> failures;
+    };
+
+    /// Write (or, loading, restore) everything a resumed run needs.
+    void transfer(Checkpoint &c, Stepping &s);
+    void write_checkpoint(Stepping s);
 
     void set_grip_values(dealii::Vector<double> &v, const Level &level) const;
     void grip_rate(dealii::Vector<double> &g, const Level &level) const;
@@ -187,6 +208,9 @@ namespace spatula
     double                  D_fric = 0., W_ext = 0., W_visc = 0.;
     double                  current_stored_energy = 0.;
     double                  initial_eigenvalue = 0.;
+    /// Wall time of the run before it was last resumed, and when it was.
+    double                                earlier_wall_time = 0.;
+    std::chrono::steady_clock::time_point run_start;
 
     RunSummary                     summary;
     std::unique_ptr<HistoryWriter> history_writer;

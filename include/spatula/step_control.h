@@ -64,6 +64,22 @@ namespace spatula
       just_cut = false;
     }
 
+    /// What a checkpoint keeps of it.
+    struct State
+    {
+      double current;
+      bool   just_cut;
+    };
+    State state() const
+    {
+      return {current, just_cut};
+    }
+    void resume(const State &s)
+    {
+      current  = s.current;
+      just_cut = s.just_cut;
+    }
+
   private:
     const Parameters::StepControl &prm;
     const double                   minimum, maximum, jump;
