@@ -27,3 +27,9 @@ deal_ii_setup_target(spatula)
 
 enable_testing()
 add_subdirectory(tests)
+
+# The floor of a Newton iteration (benchmarks/floor.cc), for scripts/benchmark.py;
+# not part of ctest.
+add_executable(spatula-floor ${CMAKE_SOURCE_DIR}/benchmarks/floor.cc)
+target_link_libraries(spatula-floor spatula_core)
+deal_ii_setup_target(spatula-floor)

@@ -493,6 +493,9 @@ namespace spatula
 
     for (jump.pseudo_steps = 0; jump.pseudo_steps < cp.max_pseudo_steps; ++jump.pseudo_steps)
       {
+        // A signal must not wait for hundreds of pseudo steps.
+        if (interrupt::requested)
+          return false;
         const Attempt a = solve_from(reference, next, c, &reference, 10, true);
         summary.n_continuation_iterations += a.newton.iterations;
         if (!a.newton.converged)
@@ -824,6 +827,15 @@ namespace spatula
                     !pass_instability(target, jump, passed, candidate))
                   {
                     restore(before);
+                    if (interrupt::requested)
+                      {
+                        // Stopped in the continuation: the run ends before
+                        // this step, which a resumed run takes again.
+                        --st.cuts;
+                        --summary.n_step_cuts;
+                        st.failures.pop_back();
+                        continue;
+                      }
                     const std::string why = diagnose(attempt, ds);
                     summary.status  = "failed";
                     summary.message = std::string("Newton failed at the smallest step at ") +

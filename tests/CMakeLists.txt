@@ -22,3 +22,7 @@ add_test(NAME spatula/failure_report
 # Killed or stopped runs resume from their checkpoint as if never stopped.
 add_test(NAME spatula/resume
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/resume.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})
+
+# Seeded random mutations of a valid scene: a clean error or a valid run, never a crash.
+add_test(NAME spatula/fuzz
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz.py $<TARGET_FILE:spatula> --cases 200)

@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+"""Benchmark spatula: where the time of a run goes, against the floor of Newton.
+
+    scripts/benchmark.py [--threads N] [--set ENTRY=VALUE]... [--scenes NAME...]
+
+Runs each scene (default: the reference scene, Type I at 30 degrees, and
+Type III at 85 degrees) to detachment and prints its wall time, steps, Newton
+iterations (accepted, in cut steps, in continuation) and the time split of
+the program's TimerOutput. Then build/spatula-floor times, on the same mesh a
+few steps into the same scene, one Jacobian of the bulk alone and with the
+pad effects, one residual, one numeric factorisation and one
+back-substitution. The floor of a Newton iteration with a direct solver is
+one factorisation plus one back-substitution; the ratio printed is the wall
+time per Newton iteration over it. Not part of ctest: speed is measured, not
+asserted.
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+
+TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENES = {
+    "I-30": ("parameters/default.prm", []),
+    "III-85": ("parameters/type3.prm", ["Loading/Shaft angle=85"]),
+}
+
+
+def sets(entries):
+    return [a for e in entries for a in ("--set", e)]
+
+
+def run(name, extra, threads, work):
+    scene, entries = SCENES[name]
+    out = os.path.join(work, name)
+    env = dict(os.environ, OPENBLAS_NUM_THREADS=str(threads))
+    command = [os.path.join(TOP, "build", "spatula"), "--threads", str(threads)]
+    command += sets(entries + extra + [f"Output/Directory={out}", "Output/VTU interval=0",
+                                       "Output/Checkpoint interval=0"])
+    start = time.time()
+    text = subprocess.run(command + [os.path.join(TOP, scene)], capture_output=True, text=True,
+                          env=env).stdout
+    wall = time.time() - start
+    summary = json.load(open(os.path.join(out, "summary.json")))
+    sections = {m.group(1).strip(): (float(m.group(2)), int(m.group(3)))
+                for m in re.finditer(r"^    (\S.*?)\s+([\d.e+-]+) s\s+(\d+) calls$", text,
+                                     re.M)}
+    floor_command = [os.path.join(TOP, "build", "spatula-floor"), "--threads", str(threads)]
+    floor_command += sets(entries + extra + [f"Output/Directory={out}-floor",
+                                             "Loading/Maximum displacement=10"])
+    floor_text = subprocess.run(floor_command + [os.path.join(TOP, scene)],
+                                capture_output=True, text=True, env=env, check=True).stdout
+    floor = {k: float(v) for k, v in (l.split() for l in floor_text.splitlines())}
+    return summary, sections, floor, wall
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--threads", type=int, default=os.cpu_count())
+    parser.add_argument("--set", action="append", default=[], metavar="ENTRY=VALUE")
+    parser.add_argument("--scenes", nargs="+", default=list(SCENES), choices=list(SCENES))
+    args = parser.parse_args()
+    for exe in ("spatula", "spatula-floor"):
+        if not os.access(os.path.join(TOP, "build", exe), os.X_OK):
+            sys.exit(f"benchmark: build/{exe} is not built (run scripts/setup.sh)")
+    blas = subprocess.run(["update-alternatives", "--query",
+                           "libblas.so.3-x86_64-linux-gnu"], capture_output=True,
+                          text=True).stdout
+    blas = re.search(r"^Value: (.*)$", blas, re.M)
+    print(f"benchmark: {args.threads} thread(s), BLAS {blas.group(1) if blas else '?'}, "
+          f"overrides {args.set or 'none'}")
+    with tempfile.TemporaryDirectory() as work:
+        for name in args.scenes:
+            s, sections, floor, wall = run(name, args.set, args.threads, work)
+            iterations = (s["n_newton_iterations"] + s["n_failed_iterations"] +
+                          s["n_continuation_iterations"])
+            per_iteration = s["wall_time_s"] / iterations
+            floor_time = floor["factorisation"] + floor["back_substitution"]
+            print(f"\n{name}: {s['status']}, alpha* = {s['alpha_star_deg']}, "
+                  f"{s['n_dofs']} dofs")
+            print(f"  wall time {s['wall_time_s']:.1f} s ({wall:.1f} s with start-up), "
+                  f"{s['n_steps']} steps, {iterations} Newton iterations "
+                  f"({s['n_newton_iterations']} accepted, {s['n_failed_iterations']} in cut "
+                  f"steps, {s['n_continuation_iterations']} in continuation)")
+            accounted = 0.
+            for section, (seconds, calls) in sorted(sections.items(), key=lambda kv: -kv[1][0]):
+                accounted += seconds
+                print(f"  {section:28s} {seconds:8.2f} s {100 * seconds / s['wall_time_s']:5.1f} %"
+                      f" {calls:7d} calls {1e3 * seconds / calls:8.2f} ms/call")
+            rest = s["wall_time_s"] - accounted
+            print(f"  {'(not in a timer section)':28s} {rest:8.2f} s "
+                  f"{100 * rest / s['wall_time_s']:5.1f} %")
+            pad = floor["jacobian_full"] - floor["jacobian_bulk"]
+            print(f"  one Jacobian {1e3 * floor['jacobian_full']:.2f} ms: bulk "
+                  f"{1e3 * floor['jacobian_bulk']:.2f} ms, pad effects {1e3 * pad:.2f} ms; "
+                  f"one residual {1e3 * floor['residual']:.2f} ms")
+            print(f"  floor: factorisation {1e3 * floor['factorisation']:.2f} ms + "
+                  f"back-substitution {1e3 * floor['back_substitution']:.2f} ms = "
+                  f"{1e3 * floor_time:.2f} ms")
+            print(f"  time per Newton iteration {1e3 * per_iteration:.2f} ms = "
+                  f"{per_iteration / floor_time:.2f} x the floor")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
