@@ -754,6 +754,52 @@ namespace spatula
               "a fraction in (0, 1)");
     }
 
+    void PathFollowing::declare(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Path following");
+      prm.declare_entry(
+        "Enabled",
+        "false",
+        Bool(),
+        "At the snap-off, also trace the equilibrium branch through it by "
+        "arc-length control (the pull a second unknown, |du| fixed per step), "
+        "from a state before d until the strip is detached, into branch.csv. "
+        "The displacement-controlled run, history.csv and alpha* stay as "
+        "they are.");
+      prm.declare_entry("Start before d",
+                        "2",
+                        Double(),
+                        "The traced branch starts at the last converged state "
+                        "at least this far (nm of pull, >= 0) before d, so that "
+                        "it retraces the displacement-controlled path up to d.");
+      prm.declare_entry("Arc step",
+                        "0.05",
+                        Double(),
+                        "First arc-length step, in nm of pull along the "
+                        "tangent (> 0); it grows after easy steps, up to 20 "
+                        "times, and is halved after a failure.");
+      prm.declare_entry("Maximum steps",
+                        "3000",
+                        Integer(1),
+                        "Arc-length steps allowed for the branch (>= 1).");
+      prm.leave_subsection();
+    }
+
+    void PathFollowing::parse(ParameterHandler &prm)
+    {
+      prm.enter_subsection("Path following");
+      enabled        = prm.get_bool("Enabled");
+      start_before_d = prm.get_double("Start before d");
+      arc_step       = prm.get_double("Arc step");
+      max_steps      = prm.get_integer("Maximum steps");
+      prm.leave_subsection();
+      require(start_before_d >= 0,
+              "Path following/Start before d",
+              start_before_d,
+              "a length >= 0 nm");
+      require(arc_step > 0, "Path following/Arc step", arc_step, "a length > 0 nm");
+    }
+
     void Output::declare(ParameterHandler &prm)
     {
       prm.enter_subsection("Output");
@@ -814,6 +860,7 @@ namespace spatula
     Parameters::Mesh::declare(prm);
     Parameters::Solver::declare(prm);
     Parameters::Continuation::declare(prm);
+    Parameters::PathFollowing::declare(prm);
     Parameters::Output::declare(prm);
   }
 
@@ -828,6 +875,7 @@ namespace spatula
     mesh.parse(prm);
     solver.parse(prm);
     continuation.parse(prm);
+    path_following.parse(prm);
     output.parse(prm);
 
     const double q_cells = geometry.pad_fraction * mesh.cells_along_length;

@@ -553,6 +553,168 @@ namespace spatula
   }
 
   template <int dim>
+  void PeelingProblem<dim>::trace_branch(const Snapshot &from, const double ubar_d)
+  {
+    // The pull is a second unknown, and each step moves the state a fixed
+    // distance ds (l2 norm of du, all dofs) from the last one. The Newton
+    // correction of the bordered system comes from two solves with the
+    // displacement-controlled tangent (du = a + dl w), which is singular only
+    // at the turning point itself, not on the steps around it.
+    const auto &pf = prm.path_following;
+    restore(from);
+    HistoryWriter out(prm.output.directory + "/branch.csv");
+    StepRecord    r = observe(residual_raw);
+    r.step          = 0;
+    out.write(r);
+    factorize_tangent(u, level);
+    update_velocity();
+
+    const double width            = prm.geometry.width;
+    const auto   adhesion_energy = [&](const double along) {
+      Vector<double> x = u;
+      x.add(along, velocity);
+      const auto p  = assembly.pad_positions(x);
+      double     Pa = 0.;
+      for (unsigned int q = 0; q < p.size(); ++q)
+        Pa += width * disc.pad.weight[q] * adhesion->energy(q, p[q]);
+      return Pa;
+    };
+    double         ds = pf.arc_step * velocity.l2_norm();
+    Vector<double> R, a, w, du;
+    // Newton on the bordered system at arc length ds from u; v and its
+    // load level at are the start and, converged, the solution.
+    const auto arc_newton = [&](Vector<double> &v, Level &at, unsigned int &it) {
+      for (it = 0; it <= prm.solver.max_newton_iterations; ++it)
+        {
+          if (!assembly.residual(v, R))
+            return false;
+          constraints.condense(R);
+          du = v;
+          du -= u;
+          const double f = (du * du) / (ds * ds) - 1.;
+          if (R.linfty_norm() <= prm.solver.residual_tolerance && std::abs(f) < 1e-8)
+            return true;
+          factorize_tangent(v, at);
+          TimerOutput::Scope t(timer, "back-substitution");
+          a = R;
+          a *= -1.;
+          direct_solver.solve(a);
+          constraints.distribute(a);
+          w = load_term;
+          direct_solver.solve(w);
+          constraints.distribute(w);
+          w += g_rate;
+          const double dl = -(f * ds * ds + 2. * (du * a)) / (2. * (du * w));
+          if (!std::isfinite(dl))
+            return false;
+          v.add(1., a, dl, w);
+          at.ubar += dl;
+          set_grip_values(v, at);
+        }
+      return false;
+    };
+    const double   ds_max = 20. * ds, ds_min = 1e-4 * ds;
+    Vector<double> v;
+    unsigned int   steps = 0, iterations = 0;
+    StepRecord     turning = r;
+    std::string    end = "the step limit";
+    while (steps < pf.max_steps)
+      {
+        if (interrupt::requested)
+          {
+            end = "a signal";
+            break;
+          }
+        // Forward is where the peel front advances: along the tangent,
+        // the way in which the adhesion energy rises. (Which way the last
+        // step went is no guide: at the turning point the friction states
+        // change, and with them the tangent, which can then point back
+        // onto the unloading path with its reversed friction.)
+        const double eps   = 1e-3 * ds / velocity.l2_norm();
+        const double sign  = adhesion_energy(eps) < adhesion_energy(-eps) ? -1. : 1.;
+        const double scale = sign * ds / velocity.l2_norm();
+        Level at = level;
+        at.ubar += scale;
+        v = u;
+        v.add(scale, velocity);
+        set_grip_values(v, at);
+        const Vector<double> predicted = v;
+        const Level          predicted_at = at;
+
+        unsigned int it        = 0;
+        bool         converged = arc_newton(v, at, it);
+        // As in displacement control: stick/slip switching can make Newton
+        // cycle; then hold the states, solve, and update them until they
+        // no longer change.
+        if (!converged && friction && prm.solver.active_set_iterations > 0)
+          {
+            v        = predicted;
+            at       = predicted_at;
+            auto held = friction->branches(assembly.pad_positions(v));
+            for (unsigned int k = 0; k < prm.solver.active_set_iterations; ++k)
+              {
+                friction->hold(held);
+                unsigned int spent = 0;
+                const bool   ok    = arc_newton(v, at, spent);
+                friction->hold({});
+                it += spent;
+                if (!ok)
+                  break;
+                const auto now = friction->branches(assembly.pad_positions(v));
+                bool       changed = false;
+                for (unsigned int q = 0; q < now.size(); ++q)
+                  changed = changed || now[q].state != held[q].state ||
+                            (now[q].state == ContactState::slip &&
+                             now[q].direction != held[q].direction);
+                if (!changed)
+                  {
+                    converged = arc_newton(v, at, spent);
+                    it += spent;
+                    break;
+                  }
+                held = now;
+              }
+          }
+        iterations += it;
+        if (!converged)
+          {
+            ds *= 0.5;
+            if (ds < ds_min)
+              {
+                end = "a step that would not converge";
+                break;
+              }
+            continue;
+          }
+        const Candidate c = judge(v);
+        advance_state(v, at, c, false);
+        factorize_tangent(u, level);
+        update_velocity();
+
+        r                   = observe(residual_raw);
+        r.step              = ++steps;
+        r.newton_iterations = it;
+        r.step_size         = ds;
+        out.write(r);
+        if (r.ubar > turning.ubar)
+          turning = r;
+        if (it <= prm.step_control.easy_iterations)
+          ds = std::min(ds * prm.step_control.growth_factor, ds_max);
+        if (c.detached)
+          {
+            end = "detachment";
+            break;
+          }
+      }
+    if (prm.output.verbose)
+      std::cout << "      path following from ubar " << from.level.ubar << ": " << steps
+                << " arc-length steps (" << iterations << " Newton iterations) to " << end
+                << " at ubar " << level.ubar << "; turning point at ubar " << turning.ubar
+                << " (d at " << ubar_d << "), alpha " << turning.alpha << " deg; branch.csv"
+                << std::endl;
+  }
+
+  template <int dim>
   std::string PeelingProblem<dim>::diagnose(const Attempt &a, const double ds) const
   {
     std::ostringstream why;
@@ -729,6 +891,9 @@ namespace spatula
         StepControl  control(prm.step_control, initial, scale);
         const double end_of_stage = load_path.end_of(stage);
         const double jump_energy  = prm.step_control.jump_energy * std::abs(Pi_a0);
+        recent.clear();
+        if (prm.path_following.enabled && !rotating)
+          recent.push_back(snapshot());
         if (resuming)
           control.resume(st.control);
         else
@@ -787,6 +952,14 @@ namespace spatula
                 accept(attempt, candidate, next, ds, st.cuts, false);
                 st.cuts = 0;
                 control.succeeded(attempt.newton.iterations);
+                if (prm.path_following.enabled && !rotating)
+                  {
+                    recent.push_back(snapshot());
+                    while (recent.size() > 1 &&
+                           recent[1].level.ubar <=
+                             level.ubar - prm.path_following.start_before_d)
+                      recent.pop_front();
+                  }
                 continue;
               }
 
@@ -857,6 +1030,20 @@ namespace spatula
                 st.bracketing_snap = true;
                 control.cut();
                 continue;
+              }
+
+            if (candidate.detached && prm.path_following.enabled)
+              {
+                if (rotating || recent.empty())
+                  std::cout << "note: Path following traces a snap-off in the pull only\n";
+                else
+                  {
+                    const Snapshot passed = snapshot();
+                    trace_branch(recent.front(), before.level.ubar);
+                    restore(passed);
+                    // The tangent Newton left factorised is gone.
+                    attempt.newton.jacobian_setups = 0;
+                  }
               }
 
             // The last attached state goes to ParaView too, before it is left.

@@ -26,3 +26,7 @@ add_test(NAME spatula/resume
 # Seeded random mutations of a valid scene: a clean error or a valid run, never a crash.
 add_test(NAME spatula/fuzz
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz.py $<TARGET_FILE:spatula> --cases 200)
+
+# Arc-length path following through the snap-off, against displacement control.
+add_test(NAME spatula/path_following
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/path_following.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})

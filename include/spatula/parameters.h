@@ -160,6 +160,18 @@ namespace spatula
       void        parse(dealii::ParameterHandler &prm);
     };
 
+    /// Arc-length tracing of the equilibrium branch through the snap-off.
+    struct PathFollowing
+    {
+      bool         enabled        = false;
+      double       start_before_d = 2.;
+      double       arc_step       = 0.05;
+      unsigned int max_steps      = 3000;
+
+      static void declare(dealii::ParameterHandler &prm);
+      void        parse(dealii::ParameterHandler &prm);
+    };
+
     struct Output
     {
       std::string  directory    = "output";
@@ -184,6 +196,7 @@ namespace spatula
     Parameters::Mesh         mesh;
     Parameters::Solver       solver;
     Parameters::Continuation continuation;
+    Parameters::PathFollowing path_following;
     Parameters::Output       output;
 
     /// The full parameter set as JSON, for summary.json.

@@ -20,6 +20,7 @@
 #include <spatula/step_control.h>
 
 #include <chrono>
+#include <deque>
 #include <memory>
 
 namespace spatula
@@ -163,6 +164,10 @@ namespace spatula
     std::string diagnose(const Attempt &a, double ds) const;
     Snapshot snapshot() const;
     void     restore(const Snapshot &s);
+    /// Arc-length control from the state `from` through the snap-off at
+    /// ubar_d until the strip is detached, into branch.csv; the state it
+    /// ends in is the caller's to restore.
+    void     trace_branch(const Snapshot &from, double ubar_d);
 
     StepRecord observe(const dealii::Vector<double> &residual_raw) const;
     void       report(const StepRecord &r) const;
@@ -202,6 +207,9 @@ namespace spatula
     std::vector<double>     grip_reaction; ///< per grip dof, per unit depth
     dealii::Vector<double>  residual_raw;  ///< R(u) of the converged state
     dealii::Vector<double>  viscous_diagonal;
+    /// With path following: the states of the last steps of the pull, the
+    /// oldest of them at least Path following/Start before d behind.
+    std::deque<Snapshot>    recent;
     /// The softest mode at the last instability, where continuation starts.
     dealii::Vector<double>  unstable_mode;
     double                  Pi_a0 = 0.;

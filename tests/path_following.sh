@@ -1,0 +1,84 @@
+#!/usr/bin/env bash
+# Path following through the snap-off (Type I at 30 degrees, 60 x 3 cells):
+# the arc-length branch in branch.csv starts on the displacement-controlled
+# path, matches it at every step before d, turns at d, and goes on past it,
+# peeling further while the pull falls back, until the strip is detached,
+# with the energy balanced along the way; the displacement-controlled run
+# (history.csv, alpha*) is the same with path following as without.
+set -u
+spatula=$1
+top=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAILED $*"; exit 1; }
+export OPENBLAS_NUM_THREADS=1
+scene=(--threads 1 --set "Mesh/Cells along length=60" --set "Mesh/Cells through height=3"
+       --set "Output/Checkpoint interval=0" --set "Output/Timings=false")
+
+"$spatula" "${scene[@]}" --set "Output/Directory=$work/plain" "$top/parameters/default.prm" \
+  > "$work/plain.txt" 2>&1 || { tail "$work/plain.txt"; fail "the run without path following"; }
+"$spatula" "${scene[@]}" --set "Output/Directory=$work/traced" --set "Path following/Enabled=true" \
+  "$top/parameters/default.prm" \
+  > "$work/traced.txt" 2>&1 || { tail "$work/traced.txt"; fail "the run with path following"; }
+cmp "$work/plain/history.csv" "$work/traced/history.csv" ||
+  fail "path following changed the displacement-controlled history.csv"
+[ ! -e "$work/plain/branch.csv" ] || fail "branch.csv without path following"
+echo "OK     history.csv is the same with path following as without"
+
+/usr/bin/python3 - "$work/traced" <<'PY'
+import csv, json, math, sys
+d = sys.argv[1]
+s = json.load(open(d + "/summary.json"))
+read = lambda f: [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(f))]
+history, branch = read(d + "/history.csv"), read(d + "/branch.csv")
+u_d, alpha_star, Pi_a0 = s["points"]["d"]["ubar_nm"], s["alpha_star_deg"], s["Pi_a0_aJ"]
+failed = False
+def check(ok, text):
+    global failed
+    print(("OK     " if ok else "FAILED ") + text)
+    failed = failed or not ok
+
+check(all(math.isfinite(x) for r in branch for x in r.values()), "branch.csv is finite")
+start = [h for h in history if h["ubar_nm"] == branch[0]["ubar_nm"]]
+check(bool(start) and start[0]["F_res_nN"] == branch[0]["F_res_nN"] and
+      branch[0]["ubar_nm"] <= u_d - 1, "the branch starts on the path, 1 nm or more before d")
+
+turn = max(range(len(branch)), key=lambda i: branch[i]["ubar_nm"])
+worst_F = worst_alpha = 0.
+compared = 0
+for h in history:
+    u = h["ubar_nm"]
+    if h["jump"] or not branch[0]["ubar_nm"] < u < u_d - 1e-3:
+        continue
+    for a, b in zip(branch[:turn], branch[1:turn + 1]):
+        if a["ubar_nm"] <= u <= b["ubar_nm"]:
+            t = (u - a["ubar_nm"]) / (b["ubar_nm"] - a["ubar_nm"])
+            at = lambda key: a[key] + t * (b[key] - a[key])
+            worst_F = max(worst_F, abs(h["F_res_nN"] / at("F_res_nN") - 1))
+            worst_alpha = max(worst_alpha, abs(h["alpha_deg"] - at("alpha_deg")))
+            compared += 1
+            break
+check(compared >= 3 and worst_F < 1e-3 and worst_alpha < 0.01,
+      "before d it matches displacement control at each of its %d steps: F_res within "
+      "%.1e (< 1e-3), alpha within %.4f deg (< 0.01)" % (compared, worst_F, worst_alpha))
+tu, ta = branch[turn]["ubar_nm"], branch[turn]["alpha_deg"]
+check(abs(tu - u_d) < 0.01 and abs(ta - alpha_star) < 0.01,
+      "it turns at d: ubar %.4f against %.4f nm, alpha %.4f against alpha* %.4f deg"
+      % (tu, u_d, ta, alpha_star))
+after = branch[turn:]
+check(all(b["Pi_a_aJ"] > a["Pi_a_aJ"] for a, b in zip(after, after[1:])),
+      "past d the peel front only advances (Pi_a rises at every step)")
+last = branch[-1]
+check(last["ubar_nm"] < u_d - 1 and abs(last["Pi_a_aJ"]) < 0.05 * abs(Pi_a0),
+      "it snaps back: detached (Pi_a/Pi_a0 = %.3f) at ubar %.2f nm, %.2f nm short of d"
+      % (last["Pi_a_aJ"] / Pi_a0, last["ubar_nm"], u_d - last["ubar_nm"]))
+h0 = history[0]
+balance = lambda r: (r["W_ext_aJ"] - (r["Pi_int_aJ"] - h0["Pi_int_aJ"]) -
+                     (r["Pi_a_aJ"] - h0["Pi_a_aJ"]) - (r["Pi_t_aJ"] - h0["Pi_t_aJ"]) -
+                     r["D_fric_aJ"] - r["W_visc_aJ"])
+W = max(abs(r["W_ext_aJ"]) for r in history + branch)
+error = max(abs(balance(r)) for r in branch) / W
+check(error < 5e-3 and all(r["W_visc_aJ"] == branch[0]["W_visc_aJ"] for r in branch),
+      "the energy balances along the branch without viscous work (error %.1e of W_ext)" % error)
+sys.exit(1 if failed else 0)
+PY
