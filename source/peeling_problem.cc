@@ -178,6 +178,37 @@ namespace spatula
   }
 
   template <int dim>
+  bool PeelingProblem<dim>::settle_branches(
+    Vector<double>                              &v,
+    const std::function<bool(Vector<double> &)> &solve_held)
+  {
+    // Semi-smooth Newton can cycle when pad points switch between stick and
+    // slip from one iteration to the next. Then hold every point on its
+    // branch, solve that smooth problem, and update the branches from the
+    // solution until they no longer change (an active-set iteration).
+    if (!friction)
+      return false;
+    auto held = friction->branches(assembly.pad_positions(v));
+    for (unsigned int k = 0; k < prm.solver.active_set_iterations; ++k)
+      {
+        friction->hold(held);
+        const bool converged = solve_held(v);
+        friction->hold({});
+        if (!converged)
+          return false;
+        const auto now     = friction->branches(assembly.pad_positions(v));
+        bool       changed = false;
+        for (unsigned int q = 0; q < now.size(); ++q)
+          changed = changed || now[q].state != held[q].state ||
+                    (now[q].state == ContactState::slip && now[q].direction != held[q].direction);
+        if (!changed)
+          return true;
+        held = now;
+      }
+    return false;
+  }
+
+  template <int dim>
   typename PeelingProblem<dim>::Attempt
   PeelingProblem<dim>::solve_from(Vector<double>        start,
                                   const Level          &next,
@@ -222,44 +253,24 @@ namespace spatula
     attempt.u      = start;
     attempt.newton = newton.solve(system, attempt.u, max_iterations, viscosity == 0.);
 
-    // Semi-smooth Newton can cycle when pad points switch between stick and
-    // slip from one iteration to the next. Then hold every point on its
-    // branch, solve that smooth problem, and update the branches from the
-    // solution until they no longer change (an active-set iteration).
-    if (!attempt.newton.converged && active_set && friction &&
-        prm.solver.active_set_iterations > 0)
+    if (!attempt.newton.converged && active_set)
       {
-        Vector<double> v        = start;
-        auto           branches = friction->branches(assembly.pad_positions(v));
-        unsigned int   spent    = attempt.newton.iterations;
-        for (unsigned int k = 0; k < prm.solver.active_set_iterations; ++k)
+        Vector<double>       v     = start;
+        unsigned int         spent = attempt.newton.iterations;
+        NewtonSolver::Result r;
+        Vector<double>       F;
+        if (settle_branches(v,
+                            [&](Vector<double> &x) {
+                              r = newton.solve(system, x, max_iterations, viscosity == 0.);
+                              spent += r.iterations;
+                              return r.converged;
+                            }) &&
+            system.residual(v, F) && F.linfty_norm() <= prm.solver.residual_tolerance)
           {
-            friction->hold(branches);
-            const auto r = newton.solve(system, v, max_iterations, viscosity == 0.);
-            friction->hold({});
-            spent += r.iterations;
-            if (!r.converged)
-              break;
-            const auto now     = friction->branches(assembly.pad_positions(v));
-            bool       changed = false;
-            for (unsigned int q = 0; q < now.size(); ++q)
-              changed = changed || now[q].state != branches[q].state ||
-                        (now[q].state == ContactState::slip &&
-                         now[q].direction != branches[q].direction);
-            if (!changed)
-              {
-                Vector<double> F;
-                if (system.residual(v, F) &&
-                    F.linfty_norm() <= prm.solver.residual_tolerance)
-                  {
-                    attempt.u                    = v;
-                    attempt.newton               = r;
-                    attempt.newton.converged     = true;
-                    attempt.newton.residual_norm = F.linfty_norm();
-                  }
-                break;
-              }
-            branches = now;
+            attempt.u                    = v;
+            attempt.newton               = r;
+            attempt.newton.converged     = true;
+            attempt.newton.residual_norm = F.linfty_norm();
           }
         attempt.newton.iterations = spent;
       }
@@ -644,36 +655,20 @@ namespace spatula
         unsigned int it        = 0;
         bool         converged = arc_newton(v, at, it);
         // As in displacement control: stick/slip switching can make Newton
-        // cycle; then hold the states, solve, and update them until they
-        // no longer change.
-        if (!converged && friction && prm.solver.active_set_iterations > 0)
+        // cycle.
+        if (!converged)
           {
-            v        = predicted;
-            at       = predicted_at;
-            auto held = friction->branches(assembly.pad_positions(v));
-            for (unsigned int k = 0; k < prm.solver.active_set_iterations; ++k)
-              {
-                friction->hold(held);
-                unsigned int spent = 0;
-                const bool   ok    = arc_newton(v, at, spent);
-                friction->hold({});
-                it += spent;
-                if (!ok)
-                  break;
-                const auto now = friction->branches(assembly.pad_positions(v));
-                bool       changed = false;
-                for (unsigned int q = 0; q < now.size(); ++q)
-                  changed = changed || now[q].state != held[q].state ||
-                            (now[q].state == ContactState::slip &&
-                             now[q].direction != held[q].direction);
-                if (!changed)
-                  {
-                    converged = arc_newton(v, at, spent);
-                    it += spent;
-                    break;
-                  }
-                held = now;
-              }
+            v  = predicted;
+            at = predicted_at;
+            unsigned int spent = 0;
+            converged          = settle_branches(v,
+                                        [&](Vector<double> &x) {
+                                          const bool ok = arc_newton(x, at, spent);
+                                          it += spent;
+                                          return ok;
+                                        }) &&
+                        arc_newton(v, at, spent);
+            it += spent;
           }
         iterations += it;
         if (!converged)

@@ -20,6 +20,7 @@
 #include <spatula/step_control.h>
 
 #include <chrono>
+#include <functional>
 #include <deque>
 #include <memory>
 
@@ -143,6 +144,11 @@ namespace spatula
                        const dealii::Vector<double> *reference      = nullptr,
                        const unsigned int            max_iterations = 0,
                        const bool                    active_set     = false);
+    /// Solve with the friction points held on their stick/slip branches,
+    /// updated from each solution; true once they no longer change (the
+    /// caller checks the unheld residual). Nothing to do without friction.
+    bool settle_branches(dealii::Vector<double>                              &v,
+                         const std::function<bool(dealii::Vector<double> &)> &solve_held);
     /// Pi_int + Pi_a + Pi_t of a state, aJ.
     double    stored_energy(const dealii::Vector<double> &v) const;
     Candidate judge(const dealii::Vector<double> &v) const;
