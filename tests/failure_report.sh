@@ -4,12 +4,7 @@
 # message that says where and why: the load, the last step size, the
 # residual history of the failed Newton solve and where its largest residual
 # sits.
-set -u
-spatula=$1
-top=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAILED $*"; exit 1; }
+source "$(dirname "$0")/run_test.sh"
 
 "$spatula" --set "Output/Directory=$work/run" --set "Output/VTU interval=0" \
   --set "Mesh/Cells along length=60" --set "Mesh/Cells through height=3" \

@@ -3,12 +3,7 @@
 # exit status 3, a summary.json that says "interrupted", and a history.csv
 # with one complete row per step it reports; the sweep runner does not count
 # such a run as complete.
-set -u
-spatula=$1
-top=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAILED $*"; exit 1; }
+source "$(dirname "$0")/run_test.sh"
 
 "$spatula" --set "Output/Directory=$work/run" --set "Output/VTU interval=0" \
   --set "Mesh/Cells along length=60" --set "Mesh/Cells through height=3" \

@@ -5,12 +5,7 @@
 # peeling further while the pull falls back, until the strip is detached,
 # with the energy balanced along the way; the displacement-controlled run
 # (history.csv, alpha*) is the same with path following as without.
-set -u
-spatula=$1
-top=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAILED $*"; exit 1; }
+source "$(dirname "$0")/run_test.sh"
 export OPENBLAS_NUM_THREADS=1
 scene=(--threads 1 --set "Mesh/Cells along length=60" --set "Mesh/Cells through height=3"
        --set "Output/Checkpoint interval=0" --set "Output/Timings=false")

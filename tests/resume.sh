@@ -4,12 +4,7 @@
 # same summary.json (wall time aside) as the run that was never stopped;
 # --resume refuses a missing checkpoint and a changed scene, and leaves the
 # checkpoint for the right one.
-set -u
-spatula=$1
-top=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAILED $*"; exit 1; }
+source "$(dirname "$0")/run_test.sh"
 export OPENBLAS_NUM_THREADS=1
 scene=(--threads 1 --set "Mesh/Cells along length=60" --set "Mesh/Cells through height=3"
        --set "Output/VTU interval=0" --set "Output/Checkpoint interval=10")
