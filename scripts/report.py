@@ -231,7 +231,26 @@ def main():
                 ax.set_xlabel("angle [°]")
                 ax.legend(fontsize=7)
             axes[0].set_ylabel("α* [°]")
-            md += ["", f"![thickness](results/{savefig(fig, figures, 'alpha_star_thickness.png')})",
+            md += [""]
+            for kind in ("I", "III"):
+                means, widths = [], []
+                for h in heights:
+                    v = [alpha_star(r) for r in series.get((kind, h), {}).values()]
+                    v = [x for x in v if x is not None]
+                    if v:
+                        means.append((h, sum(v) / len(v)))
+                        widths.append(max(v) - min(v))
+                if len(means) > 1:
+                    steps = [b[1] - a[1] for a, b in zip(means, means[1:])]
+                    trend = ("falls" if all(x < 0 for x in steps) else
+                             "rises" if all(x > 0 for x in steps) else "is not monotone")
+                    md.append(f"Type {kind}: the mean α\\* {trend} with the thickness, from "
+                              f"{means[0][1]:.2f}° at h = {means[0][0]:g} nm to "
+                              f"{means[-1][1]:.2f}° at h = {means[-1][0]:g} nm; at one "
+                              f"thickness it varies over the angles by at most "
+                              f"{max(widths):.2f}°.")
+                    md.append("")
+            md += [f"![thickness](results/{savefig(fig, figures, 'alpha_star_thickness.png')})",
                    ""]
 
             fig, ax = plt.subplots(figsize=(5.5, 3.6))
@@ -245,8 +264,19 @@ def main():
                 ax.set_xlabel("ū [nm]")
                 ax.set_ylabel("u_Px [nm]")
                 ax.legend(fontsize=7)
-                md += ["Type III: horizontal displacement of P against ū.", "",
-                       f"![uPx](results/{savefig(fig, figures, 'type3_uPx.png')})", ""]
+                md += ["Type III: horizontal displacement of the pad's end P against ū, and "
+                       "at d (a pad that slides moves P by more than 1 nm before it lets go):",
+                       "", "| h (nm) | " + " | ".join(f"{a:g}°" for a in (30, 75, 85)) + " |",
+                       "|---|---|---|---|"]
+                for h in (10., 12., 15.):
+                    cells = []
+                    for a in (30., 75., 85.):
+                        r = series.get(("III", h), {}).get(a)
+                        d = r and r["points"].get("d")
+                        cells.append(f"{d['uPx_nm']:.2f} nm ({'slides' if abs(d['uPx_nm']) > 1 else 'sticks'})"
+                                     if d else "–")
+                    md.append(f"| {h:g} | " + " | ".join(cells) + " |")
+                md += ["", f"![uPx](results/{savefig(fig, figures, 'type3_uPx.png')})", ""]
             else:
                 plt.close(fig)
 
@@ -272,7 +302,17 @@ def main():
         ax.set_xlabel("shaft length QR [nm]")
         ax.set_ylabel("α* [°]")
         ax.legend()
-        md += ["", f"![shaft](results/{savefig(fig, figures, 'alpha_star_shaft.png')})", ""]
+        md += [""]
+        for a in sorted(table):
+            d, lo, hi = spread([alpha_star(r) for r in table[a].values()])
+            if d is not None:
+                short, long_ = table[a][min(table[a])], table[a][max(table[a])]
+                md.append(f"θ_p = {a:g}°: over QR = {min(table[a])}–{max(table[a])} nm, α\\* "
+                          f"stays between {lo:.3f}° and {hi:.3f}° (spread {d:.3f}°); the "
+                          f"largest force goes from {short['F_res_max_nN']:.0f} nN to "
+                          f"{long_['F_res_max_nN']:.0f} nN.")
+                md.append("")
+        md += [f"![shaft](results/{savefig(fig, figures, 'alpha_star_shaft.png')})", ""]
 
     md += ["## Runs", "", f"{sum(len(v) for v in runs.values())} runs; total run time "
            f"{sum(r['wall_time_s'] for v in runs.values() for r in v.values()) / 3600:.2f} "
