@@ -3,11 +3,21 @@
 // time at the state reached, each repeated, one bulk-only Jacobian, one
 // Jacobian with the pad effects, one residual, one UMFPACK numeric
 // factorisation and one back-substitution of that Jacobian. Prints one
-// "name seconds" line each (median of the repeats).
+// "name seconds" line each (median of the repeats). Then the same for the
+// Trilinos Amesos KLU solver that deal.II wraps: the copy of
+// the matrix into Epetra, one factorisation (symbolic and numeric: the
+// wrapper redoes both each time) and one solve, and the largest difference
+// of their solution from UMFPACK's relative to its largest entry.
 //
 //   spatula-floor [--set "Subsection/Entry=value"]... [--threads N] [--repeat K] SCENE.prm
 
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
+
+#include <deal.II/lac/la_parallel_vector.h>
+#include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/trilinos_solver.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
 
 #include <spatula/assembly.h>
 #include <spatula/linear_solver.h>
@@ -40,6 +50,8 @@ namespace
 
 int main(int argc, char **argv)
 {
+  // Epetra needs MPI, even on one process.
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::vector<std::string> overrides;
   std::string              scene;
   unsigned int             repeats = 9;
@@ -93,6 +105,33 @@ int main(int argc, char **argv)
                 << "residual " << t_residual << "\n"
                 << "factorisation " << t_factor << "\n"
                 << "back_substitution " << t_solve << "\n";
+
+      const dealii::IndexSet all = dealii::complete_index_set(u.size());
+      dealii::LinearAlgebra::distributed::Vector<double> b(all, MPI_COMM_WORLD),
+        y(all, MPI_COMM_WORLD);
+      for (unsigned int i = 0; i < u.size(); ++i)
+        b(i) = R(i);
+      // Amesos_Mumps is left out: in Debian's Trilinos 13.2 it crashes in its
+      // destructor (Amesos_Mumps::Destroy) once it has factorised.
+      for (const std::string name : {"Amesos_Klu"})
+        {
+          dealii::TrilinosWrappers::SparseMatrix Kt;
+          const double t_copy = median_time(repeats, [&] { Kt.reinit(K); });
+          dealii::SolverControl                  control;
+          dealii::TrilinosWrappers::SolverDirect solver(
+            control, dealii::TrilinosWrappers::SolverDirect::AdditionalData(false, name));
+          const double t_init  = median_time(repeats, [&] { solver.initialize(Kt); });
+          const double t_apply = median_time(repeats, [&] { solver.solve(y, b); });
+          double       difference = 0.;
+          for (unsigned int i = 0; i < u.size(); ++i)
+            difference = std::max(difference, std::abs(y(i) - x(i)));
+          std::string key = name.substr(7);
+          std::transform(key.begin(), key.end(), key.begin(), ::tolower);
+          std::cout << key << "_copy " << t_copy << "\n"
+                    << key << "_factorisation " << t_init << "\n"
+                    << key << "_solve " << t_apply << "\n"
+                    << key << "_difference " << difference / x.linfty_norm() << "\n";
+        }
     }
   catch (const std::exception &e)
     {

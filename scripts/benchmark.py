@@ -2,6 +2,7 @@
 """Benchmark spatula: where the time of a run goes, against the floor of Newton.
 
     scripts/benchmark.py [--threads N] [--set ENTRY=VALUE]... [--scenes NAME...]
+    scripts/benchmark.py --scaling [--plot FILE.png]
 
 Runs each scene (default: the reference scene, Type I at 30 degrees, and
 Type III at 85 degrees) to detachment and prints its wall time, steps, Newton
@@ -11,8 +12,10 @@ few steps into the same scene, one Jacobian of the bulk alone and with the
 pad effects, one residual, one numeric factorisation and one
 back-substitution. The floor of a Newton iteration with a direct solver is
 one factorisation plus one back-substitution; the ratio printed is the wall
-time per Newton iteration over it. Not part of ctest: speed is measured, not
-asserted.
+time per Newton iteration over it; spatula-floor also times Trilinos'
+Amesos KLU on the same matrix. With --scaling it prints (and plots) these
+timings for the uniform meshes 120 x 6 to 960 x 48 of degree 2 instead. Not
+part of ctest: speed is measured, not asserted.
 """
 import argparse
 import json
@@ -49,13 +52,53 @@ def run(name, extra, threads, work):
     sections = {m.group(1).strip(): (float(m.group(2)), int(m.group(3)))
                 for m in re.finditer(r"^    (\S.*?)\s+([\d.e+-]+) s\s+(\d+) calls$", text,
                                      re.M)}
-    floor_command = [os.path.join(TOP, "build", "spatula-floor"), "--threads", str(threads)]
-    floor_command += sets(entries + extra + [f"Output/Directory={out}-floor",
-                                             "Loading/Maximum displacement=10"])
-    floor_text = subprocess.run(floor_command + [os.path.join(TOP, scene)],
-                                capture_output=True, text=True, env=env, check=True).stdout
-    floor = {k: float(v) for k, v in (l.split() for l in floor_text.splitlines())}
+    floor = floor_timings(scene, entries + extra + [f"Output/Directory={out}-floor",
+                                                    "Loading/Maximum displacement=10"], threads)
     return summary, sections, floor, wall
+
+
+def floor_timings(scene, entries, threads):
+    command = [os.path.join(TOP, "build", "spatula-floor"), "--threads", str(threads)]
+    command += sets(entries) + [os.path.join(TOP, scene)]
+    env = dict(os.environ, OPENBLAS_NUM_THREADS=str(threads))
+    text = subprocess.run(command, capture_output=True, text=True, env=env, check=True).stdout
+    return {k: float(v) for k, v in (l.split() for l in text.splitlines())}
+
+
+def scaling(threads, plot):
+    rows = []
+    print(f"{'mesh':>8s} {'dofs':>8s} {'Jacobian':>10s} {'residual':>10s} {'UMFPACK f':>10s} "
+          f"{'UMFPACK s':>10s} {'KLU copy':>10s} {'KLU f':>10s} {'KLU s':>10s}   (ms)")
+    with tempfile.TemporaryDirectory() as work:
+        for n in (120, 240, 480, 960):
+            f = floor_timings("parameters/default.prm",
+                              [f"Mesh/Cells along length={n}", f"Mesh/Cells through height={n // 20}",
+                               "Loading/Maximum displacement=1", f"Output/Directory={work}/{n}"],
+                              threads)
+            rows.append((n, f))
+            print(f"{n:>4d}x{n // 20:<3d} {int(f['dofs']):8d} " + " ".join(
+                f"{1e3 * f[k]:10.2f}" for k in ("jacobian_full", "residual", "factorisation",
+                                                "back_substitution", "klu_copy",
+                                                "klu_factorisation", "klu_solve")), flush=True)
+    if plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(5.5, 3.8))
+        dofs = [f["dofs"] for _, f in rows]
+        for key, label in (("jacobian_full", "Jacobian assembly"),
+                           ("factorisation", "UMFPACK factorisation"),
+                           ("back_substitution", "UMFPACK back-substitution"),
+                           ("klu_factorisation", "KLU factorisation (+ symbolic)")):
+            ax.loglog(dofs, [f[key] for _, f in rows], "o-", label=label)
+        ax.loglog(dofs, [f["factorisation"] + f["back_substitution"] for _, f in rows], "k--",
+                  label="floor of a Newton iteration")
+        ax.set_xlabel("dofs (degree 2, 120 x 6 to 960 x 48 cells)")
+        ax.set_ylabel("seconds")
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(plot, dpi=110)
 
 
 def main():
@@ -64,6 +107,9 @@ def main():
     parser.add_argument("--threads", type=int, default=os.cpu_count())
     parser.add_argument("--set", action="append", default=[], metavar="ENTRY=VALUE")
     parser.add_argument("--scenes", nargs="+", default=list(SCENES), choices=list(SCENES))
+    parser.add_argument("--scaling", action="store_true",
+                        help="time the floor on the meshes 120 x 6 to 960 x 48 instead")
+    parser.add_argument("--plot", default=None, help="with --scaling: a log-log figure")
     args = parser.parse_args()
     for exe in ("spatula", "spatula-floor"):
         if not os.access(os.path.join(TOP, "build", exe), os.X_OK):
@@ -74,6 +120,9 @@ def main():
     blas = re.search(r"^Value: (.*)$", blas, re.M)
     print(f"benchmark: {args.threads} thread(s), BLAS {blas.group(1) if blas else '?'}, "
           f"overrides {args.set or 'none'}")
+    if args.scaling:
+        scaling(args.threads, args.plot)
+        return 0
     with tempfile.TemporaryDirectory() as work:
         for name in args.scenes:
             s, sections, floor, wall = run(name, args.set, args.threads, work)
