@@ -240,6 +240,26 @@ def main():
                     if v:
                         means.append((h, sum(v) / len(v)))
                         widths.append(max(v) - min(v))
+                for h in heights:
+                    s_h = series.get((kind, h), {})
+                    xs = [a for a in sorted(s_h) if alpha_star(s_h[a]) is not None]
+                    ys = [alpha_star(s_h[a]) for a in xs]
+                    # A value off both neighbours the same way is an outlier;
+                    # a jump that stays is a step.
+                    odd = [(xs[i], ys[i]) for i in range(1, len(xs) - 1)
+                           if (ys[i] - ys[i - 1]) * (ys[i] - ys[i + 1]) > 0 and
+                           min(abs(ys[i] - ys[i - 1]), abs(ys[i] - ys[i + 1])) > 1.]
+                    odd_x = {x for x, _ in odd}
+                    steps = [(xs[i], xs[i + 1], ys[i + 1] - ys[i]) for i in range(len(xs) - 1)
+                             if abs(ys[i + 1] - ys[i]) > 1. and xs[i] not in odd_x and
+                             xs[i + 1] not in odd_x]
+                    if odd or steps:
+                        md.append(f"Type {kind}, h = {h:g} nm: " + "; ".join(
+                            [f"α\\* jumps by {d:+.2f}° between {a:g}° and {b:g}° and stays"
+                             for a, b, d in steps] +
+                            [f"an isolated value at {x:g}° ({y:.2f}°, off both neighbours by "
+                             f"more than 1°)" for x, y in odd]) + ".")
+                        md.append("")
                 if len(means) > 1:
                     steps = [b[1] - a[1] for a, b in zip(means, means[1:])]
                     trend = ("falls" if all(x < 0 for x in steps) else
