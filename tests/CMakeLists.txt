@@ -30,3 +30,13 @@ add_test(NAME spatula/fuzz
 # Arc-length path following through the snap-off, against displacement control.
 add_test(NAME spatula/path_following
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/path_following.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})
+
+# Without timings from an earlier run (a clean clone), ctest -j2 would start
+# the longest tests last; these are their measured seconds.
+set_tests_properties(tests/hard_peeling.release PROPERTIES COST 300)
+set_tests_properties(tests/hard_material.release PROPERTIES COST 230)
+set_tests_properties(tests/loading_types.release PROPERTIES COST 180)
+set_tests_properties(spatula/study_pipeline PROPERTIES COST 170)
+set_tests_properties(spatula/path_following PROPERTIES COST 165)
+set_tests_properties(tests/penalty.release PROPERTIES COST 146)
+set_tests_properties(spatula/fuzz PROPERTIES COST 109)

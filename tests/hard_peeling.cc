@@ -1,11 +1,20 @@
 // Hard cases of the load path: the pad peels at once (Type I at 90 degrees),
-// and a first load step far too large, which must be cut, not fail.
+// and a first load step far too large, which must be cut, not fail. The run at
+// 90 degrees also serves the loading types: Type II at theta_sh = 0 is Type I
+// at 90 degrees (model.md §5).
 
 #include "hard_cases.h"
 
+#include <cmath>
+
 int main()
 {
-  testing::hard_case("I-90", {"Loading/Peeling angle=90"});
+  const auto I90 = testing::hard_case("I-90", {"Loading/Peeling angle=90"});
+  const auto II0 = testing::coarse_run("II-0", {"Loading/Type=II", "Loading/Shaft angle=0"});
+  testing::check(I90.events.d && II0.events.d &&
+                   std::abs(I90.events.alpha_star - II0.events.alpha_star) < 1e-2,
+                 "Type II at theta_sh = 0 gives the alpha* of Type I at 90 degrees (0.01)",
+                 testing::values(I90.events.alpha_star, II0.events.alpha_star));
 
   const auto big = testing::hard_case("first-step-50nm",
                                       {"Loading/Peeling angle=30", "Step control/Initial step=50"},

@@ -1,6 +1,6 @@
 // The loading types agree where they coincide (model.md §5): Type II at
-// theta_sh = 0 is Type I at 90 degrees, and Type II at theta_sh = 90 is
-// Type III at 90 degrees.
+// theta_sh = 90 is Type III at 90 degrees. (Type II at theta_sh = 0 against
+// Type I at 90 degrees is checked in hard_peeling, which has that run.)
 
 #include "coarse_run.h"
 
@@ -8,13 +8,6 @@
 
 int main()
 {
-  const auto I90   = testing::coarse_run("I-90", {"Loading/Type=I", "Loading/Peeling angle=90"});
-  const auto II0   = testing::coarse_run("II-0", {"Loading/Type=II", "Loading/Shaft angle=0"});
-  testing::check(I90.events.d && II0.events.d &&
-                   std::abs(I90.events.alpha_star - II0.events.alpha_star) < 1e-2,
-                 "Type II at theta_sh = 0 gives the alpha* of Type I at 90 degrees (0.01)",
-                 testing::values(I90.events.alpha_star, II0.events.alpha_star));
-
   const auto II90  = testing::coarse_run("II-90", {"Loading/Type=II", "Loading/Shaft angle=90"});
   const auto III90 = testing::coarse_run("III-90", {"Loading/Type=III", "Loading/Shaft angle=90"});
   testing::check(II90.events.d && III90.events.d &&
