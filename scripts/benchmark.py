@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Benchmark spatula: where the time of a run goes, against the floor of Newton.
 
     scripts/benchmark.py [--threads N] [--set ENTRY=VALUE]... [--scenes NAME...]
@@ -81,24 +81,29 @@ def scaling(threads, plot):
                                                 "back_substitution", "klu_copy",
                                                 "klu_factorisation", "klu_solve")), flush=True)
     if plot:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        fig, ax = plt.subplots(figsize=(5.5, 3.8))
-        dofs = [f["dofs"] for _, f in rows]
-        for key, label in (("jacobian_full", "Jacobian assembly"),
-                           ("factorisation", "UMFPACK factorisation"),
-                           ("back_substitution", "UMFPACK back-substitution"),
-                           ("klu_factorisation", "KLU factorisation (+ symbolic)")):
-            ax.loglog(dofs, [f[key] for _, f in rows], "o-", label=label)
-        ax.loglog(dofs, [f["factorisation"] + f["back_substitution"] for _, f in rows], "k--",
-                  label="floor of a Newton iteration")
-        ax.set_xlabel("dofs (degree 2, 120 x 6 to 960 x 48 cells)")
-        ax.set_ylabel("seconds")
-        ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(plot, dpi=110)
+        plot_scaling(rows, plot)
+
+
+def plot_scaling(rows, plot):
+    """Log-log figure of the floor's parts against dofs; rows: (cells, timings)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(5.5, 3.8))
+    dofs = [f["dofs"] for _, f in rows]
+    for key, label in (("jacobian_full", "Jacobian assembly"),
+                       ("factorisation", "UMFPACK factorisation"),
+                       ("back_substitution", "UMFPACK back-substitution"),
+                       ("klu_factorisation", "KLU factorisation (+ symbolic)")):
+        ax.loglog(dofs, [f[key] for _, f in rows], "o-", label=label)
+    ax.loglog(dofs, [f["factorisation"] + f["back_substitution"] for _, f in rows], "k--",
+              label="floor of a Newton iteration")
+    ax.set_xlabel("dofs (degree 2, 120 x 6 to 960 x 48 cells)")
+    ax.set_ylabel("seconds")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(plot, dpi=110)
 
 
 def main():
