@@ -305,6 +305,16 @@ namespace spatula
   }
 
   template <int dim>
+  double PeelingProblem<dim>::adhesion_energy(const std::vector<Point<dim>> &x) const
+  {
+    double Pa = 0.;
+    if (adhesion)
+      for (unsigned int q = 0; q < x.size(); ++q)
+        Pa += prm.geometry.width * disc.pad.weight[q] * adhesion->energy(q, x[q]);
+    return Pa;
+  }
+
+  template <int dim>
   typename PeelingProblem<dim>::Candidate
   PeelingProblem<dim>::judge(const Vector<double> &v) const
   {
@@ -320,9 +330,8 @@ namespace spatula
         const auto i = disc.grip_dofs[k];
         W += w * 0.5 * (grip_reaction[k] + c.residual_raw(i)) * (v(i) - u(i));
       }
-    const auto x  = assembly.pad_positions(v);
-    double     D  = 0.;
-    double     Pa = 0.;
+    const auto x = assembly.pad_positions(v);
+    double     D = 0.;
     if (friction)
       {
         std::vector<double> xi(x.size()), d(x.size());
@@ -333,10 +342,8 @@ namespace spatula
           }
         D = w * friction->history.dissipation(friction->law, xi, d, disc.pad.weight);
       }
-    if (adhesion)
-      for (unsigned int q = 0; q < x.size(); ++q)
-        Pa += w * disc.pad.weight[q] * adhesion->energy(q, x[q]);
-    c.released = W - (c.stored_energy - current_stored_energy) - D;
+    const double Pa = adhesion_energy(x);
+    c.released      = W - (c.stored_energy - current_stored_energy) - D;
     c.Pi_a     = Pa;
     c.detached = adhesion && std::abs(Pa) < prm.continuation.detached_fraction * std::abs(Pi_a0);
     return c;
@@ -580,15 +587,10 @@ namespace spatula
     factorize_tangent(u, level);
     update_velocity();
 
-    const double width            = prm.geometry.width;
-    const auto   adhesion_energy = [&](const double along) {
+    const auto adhesion_energy_along = [&](const double along) {
       Vector<double> x = u;
       x.add(along, velocity);
-      const auto p  = assembly.pad_positions(x);
-      double     Pa = 0.;
-      for (unsigned int q = 0; q < p.size(); ++q)
-        Pa += width * disc.pad.weight[q] * adhesion->energy(q, p[q]);
-      return Pa;
+      return adhesion_energy(assembly.pad_positions(x));
     };
     double         ds = pf.arc_step * velocity.l2_norm();
     Vector<double> R, a, w, du;
@@ -642,7 +644,7 @@ namespace spatula
         // change, and with them the tangent, which can then point back
         // onto the unloading path with its reversed friction.)
         const double eps   = 1e-3 * ds / velocity.l2_norm();
-        const double sign  = adhesion_energy(eps) < adhesion_energy(-eps) ? -1. : 1.;
+        const double sign  = adhesion_energy_along(eps) < adhesion_energy_along(-eps) ? -1. : 1.;
         const double scale = sign * ds / velocity.l2_norm();
         Level at = level;
         at.ubar += scale;

@@ -152,6 +152,8 @@ namespace spatula
     /// Pi_int + Pi_a + Pi_t of a state, aJ.
     double    stored_energy(const dealii::Vector<double> &v) const;
     Candidate judge(const dealii::Vector<double> &v) const;
+    /// Pi_a of the pad points at x, aJ (0 without adhesion).
+    double    adhesion_energy(const std::vector<dealii::Point<dim>> &x) const;
     /// Move the converged state to v: external work, friction commit; the
     /// energy a jump releases is booked as dissipated by the jump.
     void advance_state(const dealii::Vector<double> &v,
