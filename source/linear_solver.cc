@@ -67,6 +67,13 @@ namespace spatula
     pattern_entries = sp.n_nonzero_elements();
   }
 
+  void DirectSolver::reset()
+  {
+    free_numeric();
+    free_symbolic();
+    pattern = nullptr;
+  }
+
   void DirectSolver::factorize(const dealii::SparseMatrix<double> &K)
   {
     if (&K.get_sparsity_pattern() != pattern ||

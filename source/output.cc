@@ -114,7 +114,7 @@ namespace spatula
     out << "step,ubar_nm,theta_sh_deg,F_T_nN,F_N_nN,F_res_nN,alpha_deg,Pi_int_aJ,"
            "Pi_a_aJ,D_fric_aJ,W_ext_aJ,uPx_nm,contact_length_nm,slip_fraction,"
            "newton_iterations,step_size_nm,Pi_t_aJ,W_visc_aJ,F_pad_T_nN,F_pad_N_nN,"
-           "step_cuts,jump\n";
+           "step_cuts,jump,W_mesh_aJ,n_dofs\n";
     out << std::flush;
   }
 
@@ -125,7 +125,8 @@ namespace spatula
         << ',' << r.Pi_a << ',' << r.D_fric << ',' << r.W_ext << ',' << r.uPx << ','
         << r.contact_length << ',' << r.slip_fraction << ',' << r.newton_iterations << ','
         << r.step_size << ',' << r.Pi_t << ',' << r.W_visc << ',' << r.F_pad_T << ','
-        << r.F_pad_N << ',' << r.step_cuts << ',' << (r.jump ? 1 : 0) << '\n'
+        << r.F_pad_N << ',' << r.step_cuts << ',' << (r.jump ? 1 : 0) << ',' << r.W_mesh << ','
+        << r.n_dofs << '\n'
         << std::flush;
   }
 
@@ -186,6 +187,7 @@ namespace spatula
     j << (s.jumps.empty() ? "],\n" : "\n  ],\n");
     j << "  \"energy_balance_error\": " << number(s.energy_balance_error) << ",\n";
     j << "  \"n_dofs\": " << s.n_dofs << ",\n";
+    j << "  \"n_mesh_changes\": " << s.n_mesh_changes << ",\n";
     j << "  \"wall_time_s\": " << number(s.wall_time) << ",\n";
     j << "  \"parameters\": " << (parameters_json.empty() ? "{}" : parameters_json) << "\n";
     j << "}\n";

@@ -586,9 +586,29 @@ namespace spatula
       prm.declare_entry("Adaptive refinement",
                         "false",
                         Bool(),
-                        "Refine near the peel front as it moves. Not "
-                        "implemented yet: only false is accepted; refine "
-                        "uniformly with the cell counts.");
+                        "Refine the cells near the peel front, and coarsen "
+                        "them again once it has moved on (needs adhesion). "
+                        "The cell counts above are then the coarse mesh. "
+                        "After a mesh change the load step is solved again.");
+      prm.declare_entry("Refinement levels",
+                        "2",
+                        Integer(1, 8),
+                        "Levels of refinement at the peel front above the "
+                        "coarse mesh (1 to 8): the cells there are 2^levels "
+                        "times smaller.");
+      prm.declare_entry("Refinement band",
+                        "4",
+                        Double(0.),
+                        "Width in nm (> 0, reference configuration) around "
+                        "the cohesive zone (the pad points where the adhesion "
+                        "attracts with at least 1 % of its largest traction) "
+                        "that is refined to the top level; each further band "
+                        "of this width is one level coarser.");
+      prm.declare_entry("Refinement interval",
+                        "1",
+                        Integer(1),
+                        "Accepted load steps between two checks whether the "
+                        "mesh still follows the front (>= 1).");
       prm.leave_subsection();
     }
 
@@ -600,11 +620,13 @@ namespace spatula
       polynomial_degree     = prm.get_integer("Polynomial degree");
       pad_quadrature_points = prm.get_integer("Pad quadrature points");
       adaptive_refinement   = prm.get_bool("Adaptive refinement");
+      refinement_levels     = prm.get_integer("Refinement levels");
+      refinement_band       = prm.get_double("Refinement band");
+      refinement_interval   = prm.get_integer("Refinement interval");
       prm.leave_subsection();
-      if (adaptive_refinement)
-        throw InputError("entry 'Mesh/Adaptive refinement' = true is not implemented yet; "
-                         "allowed: false (refine uniformly with 'Mesh/Cells along length' "
-                         "and 'Mesh/Cells through height')");
+      if (!(refinement_band > 0.))
+        throw InputError("entry 'Mesh/Refinement band' = " + format_number(refinement_band) +
+                         "; allowed: a width in nm > 0");
     }
 
     void Solver::declare(ParameterHandler &prm)
@@ -890,6 +912,10 @@ namespace spatula
       throw InputError("entry 'Friction/Enabled' = true needs "
                        "'Adhesion/Enabled' = true (Model EA's sliding threshold "
                        "is set by the adhesion traction); allowed: false");
+    if (mesh.adaptive_refinement && !adhesion.enabled)
+      throw InputError("entry 'Mesh/Adaptive refinement' = true needs "
+                       "'Adhesion/Enabled' = true (the mesh follows the cohesive zone "
+                       "of the adhesion); allowed: false");
 
     std::ostringstream s;
     prm.print_parameters(s, ParameterHandler::ShortJSON);

@@ -1,9 +1,12 @@
 #include <deal.II/base/utilities.h>
 
+#include <deal.II/numerics/solution_transfer.h>
+
 #include <spatula/checkpoint.h>
 #include <spatula/output.h>
 #include <spatula/peeling_problem.h>
 #include <spatula/interrupt.h>
+#include <spatula/refinement.h>
 
 #include <algorithm>
 #include <chrono>
@@ -11,8 +14,10 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
-#include <sstream>
+#include <map>
 #include <random>
+#include <sstream>
+#include <tuple>
 
 namespace spatula
 {
@@ -32,12 +37,13 @@ namespace spatula
       return effects;
     }
 
+    /// The x coordinates of points (of the pad).
     template <int dim>
-    std::vector<double> reference_x(const PadPoints<dim> &pad)
+    std::vector<double> x_of(const std::vector<Point<dim>> &points)
     {
-      std::vector<double> x(pad.size());
-      for (unsigned int q = 0; q < pad.size(); ++q)
-        x[q] = pad.X[q][0];
+      std::vector<double> x(points.size());
+      for (unsigned int q = 0; q < points.size(); ++q)
+        x[q] = points[q][0];
       return x;
     }
 
@@ -61,7 +67,7 @@ namespace spatula
                                                                    prm.friction.coefficient,
                                                                    prm.friction.s_cut,
                                                                    prm.friction.penalty),
-                                                       reference_x(disc.pad)) :
+                                                       x_of(disc.pad.X)) :
                  nullptr)
     , assembly(disc, material, effects_of<dim>(adhesion.get(), friction.get()))
     , load_path(prm, d_eq)
@@ -69,20 +75,11 @@ namespace spatula
     , timer(std::cout, TimerOutput::never, TimerOutput::wall_times)
     , debug(std::getenv("SPATULA_DEBUG") != nullptr)
   {
-    constraints.clear();
-    constraints.merge(disc.hanging_node_constraints);
-    for (const auto i : disc.grip_dofs)
-      if (!constraints.is_constrained(i))
-        constraints.add_line(i);
-    constraints.close();
-    jacobian.reinit(disc.sparsity_pattern);
-
-    const unsigned int n = disc.dof_handler.n_dofs();
-    u.reinit(n);
-    velocity.reinit(n);
-    g_rate.reinit(n);
-    load_term.reinit(n);
-    viscous_diagonal.reinit(n);
+    if (prm.mesh.adaptive_refinement)
+      refinement = std::make_unique<FrontRefinement<dim>>(prm.mesh, adhesion_law);
+    setup_system();
+    u.reinit(disc.dof_handler.n_dofs());
+    velocity.reinit(disc.dof_handler.n_dofs());
     grip_reaction.assign(disc.grip_dofs.size(), 0.);
 
     TimerOutput::Scope t(timer, "assembly (residual)");
@@ -93,6 +90,138 @@ namespace spatula
 
   template <int dim>
   PeelingProblem<dim>::~PeelingProblem() = default;
+
+  template <int dim>
+  void PeelingProblem<dim>::setup_system()
+  {
+    constraints.clear();
+    constraints.merge(disc.hanging_node_constraints);
+    for (const auto i : disc.grip_dofs)
+      if (!constraints.is_constrained(i))
+        constraints.add_line(i);
+    constraints.close();
+    jacobian.reinit(disc.sparsity_pattern);
+    direct_solver.reset();
+
+    const unsigned int n = disc.dof_handler.n_dofs();
+    g_rate.reinit(n);
+    load_term.reinit(n);
+    viscous_diagonal.reinit(n);
+    summary.n_dofs = std::max(summary.n_dofs, n);
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::execute_mesh_change(const std::vector<Vector<double> *> &carried)
+  {
+    std::vector<Vector<double>> in;
+    for (const auto *v : carried)
+      in.push_back(*v);
+    SolutionTransfer<dim> transfer(disc.dof_handler);
+    if (!in.empty())
+      transfer.prepare_for_coarsening_and_refinement(in);
+    // The matrix must let go of the pattern before it is rebuilt.
+    jacobian.clear();
+    disc.triangulation.execute_coarsening_and_refinement();
+    disc.setup_dofs();
+    if (in.empty())
+      return;
+    std::vector<Vector<double>> out(in.size(), Vector<double>(disc.dof_handler.n_dofs()));
+    transfer.interpolate(in, out);
+    for (unsigned int k = 0; k < carried.size(); ++k)
+      {
+        disc.hanging_node_constraints.distribute(out[k]);
+        *carried[k] = std::move(out[k]);
+      }
+  }
+
+  template <int dim>
+  bool PeelingProblem<dim>::follow_front(const Vector<double>                &at,
+                                         const std::vector<Vector<double> *> &carried)
+  {
+    if (!refinement)
+      return false;
+    const auto zone = refinement->cohesive_zone(disc.pad.X, assembly.pad_positions(at));
+    if (zone.empty() || !refinement->needs_change(disc.triangulation, zone) ||
+        !refinement->flag(disc.triangulation, zone))
+      return false;
+    TimerOutput::Scope t(timer, "mesh changes");
+
+    // The reactions are kept where the grip dofs stay (the cells at RS are
+    // normally far from the front).
+    std::map<std::tuple<double, double, unsigned int>, double> reaction;
+    for (unsigned int k = 0; k < disc.grip_dofs.size(); ++k)
+      reaction[{disc.grip_dof_support[k][0], disc.grip_dof_support[k][dim - 1],
+                disc.grip_dof_component[k]}] = grip_reaction[k];
+    const std::vector<double> old_x  = x_of(disc.pad.X);
+    const std::vector<double> old_xi = x_of(assembly.pad_positions(u));
+    std::unique_ptr<ContactHistory> old_history;
+    if (friction)
+      old_history = std::make_unique<ContactHistory>(friction->history);
+
+    std::vector<Vector<double> *> all = {&u, &velocity};
+    all.insert(all.end(), carried.begin(), carried.end());
+    for (unsigned int round = 0; round < 2 * refinement->levels + 2; ++round)
+      {
+        std::vector<bool> refine, coarsen;
+        disc.triangulation.save_refine_flags(refine);
+        disc.triangulation.save_coarsen_flags(coarsen);
+        std::vector<char> flags(refine.begin(), refine.end());
+        flags.insert(flags.end(), coarsen.begin(), coarsen.end());
+        mesh_changes.push_back(std::move(flags));
+        execute_mesh_change(all);
+        ++summary.n_mesh_changes;
+        if (!refinement->flag(disc.triangulation, zone))
+          break;
+      }
+    for (const auto &cell : disc.triangulation.active_cell_iterators())
+      {
+        cell->clear_refine_flag();
+        cell->clear_coarsen_flag();
+      }
+    setup_system();
+    if (friction)
+      friction->history = old_history->carried_to(old_x,
+                                                  old_xi,
+                                                  x_of(disc.pad.X),
+                                                  x_of(assembly.pad_positions(u)));
+    {
+      TimerOutput::Scope t(timer, "assembly (residual)");
+      assembly.residual(u, residual_raw);
+    }
+    grip_reaction.resize(disc.grip_dofs.size());
+    for (unsigned int k = 0; k < disc.grip_dofs.size(); ++k)
+      {
+        const auto it = reaction.find({disc.grip_dof_support[k][0],
+                                       disc.grip_dof_support[k][dim - 1],
+                                       disc.grip_dof_component[k]});
+        grip_reaction[k] = it != reaction.end() ? it->second : residual_raw(disc.grip_dofs[k]);
+      }
+    const double before   = current_stored_energy;
+    current_stored_energy = stored_energy(u);
+    W_mesh += current_stored_energy - before;
+    recent.clear();
+    if (prm.output.verbose)
+      std::cout << "      mesh follows the front at x = " << zone.front() << " to "
+                << zone.back() << " nm: " << disc.triangulation.n_active_cells()
+                << " cells, " << disc.dof_handler.n_dofs() << " dofs" << std::endl;
+    return true;
+  }
+
+  template <int dim>
+  bool PeelingProblem<dim>::solve_again()
+  {
+    const Attempt a = solve_from(u, level, 0., nullptr, 0, true);
+    summary.n_newton_iterations += a.newton.iterations;
+    last_solve_again = a.newton.iterations;
+    if (!a.newton.converged)
+      return false;
+    const double E = current_stored_energy, D = D_fric;
+    advance_state(a.u, level, judge(a.u), false);
+    // What the state gives off as it settles on the new mesh belongs to the
+    // mesh change, not to the next step.
+    W_mesh += (current_stored_energy - E) + (D_fric - D);
+    return true;
+  }
 
   template <int dim>
   void PeelingProblem<dim>::set_grip_values(Vector<double> &v, const Level &l) const
@@ -793,6 +922,8 @@ namespace spatula
     r.D_fric        = D_fric;
     r.W_ext         = W_ext;
     r.W_visc        = W_visc;
+    r.W_mesh        = W_mesh;
+    r.n_dofs        = disc.dof_handler.n_dofs();
     return r;
   }
 
@@ -844,7 +975,7 @@ namespace spatula
         transfer(c, st);
       }
     history_writer = std::make_unique<HistoryWriter>(prm.output.directory + "/history.csv");
-    summary.n_dofs = disc.dof_handler.n_dofs();
+    summary.n_dofs = std::max<unsigned int>(summary.n_dofs, disc.dof_handler.n_dofs());
     summary.Pi_a0  = Pi_a0;
     if (resume)
       {
@@ -930,6 +1061,22 @@ namespace spatula
             // not be cut any further.
             const bool last_resort = st.bracketing_snap ? control.at_minimum() : control.at_jump_size();
             Attempt attempt = solve_from(predict(next, ds), next, 0., nullptr, 0, last_resort);
+            if (attempt.newton.converged && refinement &&
+                ++steps_since_check >= prm.mesh.refinement_interval)
+              {
+                steps_since_check = 0;
+                // On the mesh that follows the front the same step is solved again.
+                if (follow_front(attempt.u, {&attempt.u}))
+                  {
+                    if (!solve_again() && prm.output.verbose)
+                      std::cout << "      note: the last converged state does not converge "
+                                   "again on the new mesh; the step goes on from it"
+                                << std::endl;
+                    const unsigned int before = attempt.newton.iterations;
+                    attempt = solve_from(attempt.u, next, 0., nullptr, 0, last_resort);
+                    attempt.newton.iterations += before;
+                  }
+              }
             Candidate    candidate;
             if (attempt.newton.converged)
               candidate = judge(attempt.u);
@@ -1104,12 +1251,33 @@ namespace spatula
   {
     // What the checkpoint was written for, checked before anything is read.
     std::string  scene  = prm.json;
-    unsigned int n_dofs = disc.dof_handler.n_dofs();
     c.transfer(scene);
+    if (c.loading())
+      require_same_scene(scene, prm.json);
+    if (refinement)
+      {
+        c.transfer(mesh_changes);
+        if (c.loading())
+          {
+            // The same rounds of refinement give the same cells and dofs.
+            for (const auto &flags : mesh_changes)
+              {
+                const std::size_t n = flags.size() / 2;
+                disc.triangulation.load_refine_flags(std::vector<bool>(flags.begin(), flags.begin() + n));
+                disc.triangulation.load_coarsen_flags(std::vector<bool>(flags.begin() + n, flags.end()));
+                execute_mesh_change({});
+              }
+            setup_system();
+          }
+        c.transfer(W_mesh);
+        c.transfer(steps_since_check);
+        c.transfer(summary.n_mesh_changes);
+        c.transfer(summary.n_dofs);
+      }
+    unsigned int n_dofs = disc.dof_handler.n_dofs();
     c.transfer(n_dofs);
     if (c.loading())
       {
-        require_same_scene(scene, prm.json);
         if (n_dofs != disc.dof_handler.n_dofs())
           throw InputError("--resume: the checkpoint has " + std::to_string(n_dofs) +
                            " dofs, the scene " + std::to_string(disc.dof_handler.n_dofs()));

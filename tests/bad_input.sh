@@ -87,7 +87,9 @@ expect "--set unknown entry" "no entry 'Geometry/Heigth'" -- --set "Geometry/Hei
 expect "--set bad value" "'Friction/s_cut'.*allowed: a value in \[0, 1\]" -- --set "Friction/s_cut=2" empty.prm
 expect "--set without =" "expected \"Subsection/Entry=value\"" -- --set "Geometry/Height" empty.prm
 expect "no scene" "no scene file given" --
-expect "adaptivity not implemented" "'Mesh/Adaptive refinement' = true is not implemented yet; allowed: false" -- --set "Mesh/Adaptive refinement=true" empty.prm
+expect "adaptivity without adhesion" "'Mesh/Adaptive refinement' = true needs 'Adhesion/Enabled' = true" -- --set "Mesh/Adaptive refinement=true" --set "Friction/Enabled=false" --set "Adhesion/Enabled=false" empty.prm
+expect "refinement band of zero" "'Mesh/Refinement band' = 0; allowed: a width in nm > 0" -- --set "Mesh/Refinement band=0" empty.prm
+expect "refinement levels out of range" "'Mesh/Refinement levels'.*allowed" -- --set "Mesh/Refinement levels=0" empty.prm
 touch "$work/afile"
 expect "unwritable output directory" "'Output/Directory' = 'afile/out' cannot be written \(Not a directory\); allowed: a directory that can be created and written" -- --set "Output/Directory=afile/out" empty.prm
 

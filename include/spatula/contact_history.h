@@ -3,7 +3,9 @@
 
 #include <spatula/friction_law.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <type_traits>
 #include <vector>
 
@@ -45,6 +47,41 @@ namespace spatula
                        const std::vector<double> &weight) const
     {
       return visit(*this, law, xi, d, weight);
+    }
+
+    /**
+     * The history at other points of the same straight pad, after a mesh
+     * change: from the points at reference x_old, now at xi_old, to those at
+     * x_new, now at xi_new. The tangential gap xi - xi0 of the penalty spring
+     * and the traction are interpolated linearly in the reference x (constant
+     * beyond the outermost points), so that the friction traction stays as it
+     * was; the state is that of the nearer neighbour. A point where an old
+     * one was, at the same position, keeps its history exactly.
+     */
+    ContactHistory carried_to(const std::vector<double> &x_old,
+                              const std::vector<double> &xi_old,
+                              const std::vector<double> &x_new,
+                              const std::vector<double> &xi_new) const
+    {
+      std::vector<unsigned int> order(x_old.size());
+      std::iota(order.begin(), order.end(), 0u);
+      std::sort(order.begin(), order.end(), [&](unsigned int a, unsigned int b) {
+        return x_old[a] < x_old[b];
+      });
+      ContactHistory h(x_new);
+      for (unsigned int q = 0; q < x_new.size(); ++q)
+        {
+          const auto it = std::lower_bound(order.begin(), order.end(), x_new[q],
+                                           [&](unsigned int k, double x) { return x_old[k] < x; });
+          const unsigned int b = it == order.end() ? order.back() : *it;
+          const unsigned int a = it == order.begin() || it == order.end() ? b : *(it - 1);
+          const double t = x_old[b] > x_old[a] ? (x_new[q] - x_old[a]) / (x_old[b] - x_old[a]) : 1.;
+          h.anchor[q] = xi_new[q] - (1. - t) * (xi_old[a] - anchor[a]) -
+                        t * (xi_old[b] - anchor[b]);
+          h.traction[q] = (1. - t) * traction[a] + t * traction[b];
+          h.state[q]    = t < 0.5 ? state[a] : state[b];
+        }
+      return h;
     }
 
     std::vector<double>       anchor;

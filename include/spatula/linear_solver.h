@@ -25,6 +25,10 @@ namespace spatula
 
     void factorize(const dealii::SparseMatrix<double> &K);
 
+    /// Forget the symbolic analysis: the pattern has been rebuilt in place
+    /// (a mesh change) and may have the same size.
+    void reset();
+
     /// rhs <- K^{-1} rhs (or K^{-T} rhs).
     void solve(dealii::Vector<double> &rhs, const bool transpose = false) const;
 

@@ -27,6 +27,8 @@ namespace spatula
     double Pi_t = 0.;
     /// Accumulated friction dissipation, external work, viscous work.
     double D_fric = 0., W_ext = 0., W_visc = 0.;
+    /// Stored energy the mesh changes of adaptive refinement added.
+    double W_mesh = 0.;
     double uPx = 0.;
     /// Reference length of the pad with d < d_cut, and the part that slips.
     double contact_length = 0., slip_fraction = 0.;
@@ -35,11 +37,13 @@ namespace spatula
     double       step_size         = 0.;
     /// The step ended an instability passed by continuation.
     bool jump = false;
+    unsigned int n_dofs = 0;
 
-    /// W_ext - (dPi_int + dPi_a + dPi_t + D_fric + W_visc) since the start.
+    /// W_ext + W_mesh - (dPi_int + dPi_a + dPi_t + D_fric + W_visc) since
+    /// the start.
     double energy_balance_residual(const StepRecord &initial) const
     {
-      return W_ext - (Pi_int - initial.Pi_int) - (Pi_a - initial.Pi_a) -
+      return W_ext + W_mesh - (Pi_int - initial.Pi_int) - (Pi_a - initial.Pi_a) -
              (Pi_t - initial.Pi_t) - D_fric - W_visc;
     }
   };
@@ -96,7 +100,8 @@ namespace spatula
     unsigned int n_steps = 0, n_newton_iterations = 0, n_step_cuts = 0;
     /// Newton iterations spent in attempts that were cut, and in continuation.
     unsigned int n_failed_iterations = 0, n_continuation_iterations = 0;
-    unsigned int n_dofs = 0;
+    /// The largest number of dofs of the run, and how often the mesh changed.
+    unsigned int n_dofs = 0, n_mesh_changes = 0;
     double       wall_time = 0.;
     /// max over the run of |energy balance residual| / max(W_ext)
     double       energy_balance_error = 0.;

@@ -122,6 +122,13 @@ namespace spatula
       unsigned int polynomial_degree       = 2;
       unsigned int pad_quadrature_points   = 6;
       bool         adaptive_refinement     = false;
+      /// Levels of refinement at the peel front above the coarse mesh.
+      unsigned int refinement_levels       = 2;
+      /// Reference distance from the cohesive zone refined to the top
+      /// level; each further band of this width is one level coarser.
+      double       refinement_band         = 4.;
+      /// Accepted steps between two checks of where the front is.
+      unsigned int refinement_interval     = 1;
 
       static void declare(dealii::ParameterHandler &prm);
       void        parse(dealii::ParameterHandler &prm);

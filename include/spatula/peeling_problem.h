@@ -29,6 +29,8 @@ namespace spatula
   class Checkpoint;
   class HistoryWriter;
   class VtuWriter;
+  template <int dim>
+  class FrontRefinement;
 
   /**
    * The driver (step-44's Solid): owns the discretisation, the scene's
@@ -74,6 +76,25 @@ namespace spatula
     }
     /// The observables of the current converged state (not committed).
     StepRecord observe() const;
+    /**
+     * Adaptive refinement: refine and coarsen until the mesh follows the
+     * cohesive zone of the state `at`, carrying the converged state, the
+     * friction history and the given vectors over; the converged state's
+     * stored energy is then that of the new mesh, the change booked as
+     * W_mesh. Returns false if the mesh already followed the front.
+     */
+    bool follow_front(const dealii::Vector<double>              &at,
+                      const std::vector<dealii::Vector<double> *> &carried = {});
+    /**
+     * After follow_front(): solve the load level of the converged state
+     * again on the new mesh, from that state, and take the solution as the
+     * converged state (its friction history committed); the energy it gives
+     * off is booked to W_mesh. False if Newton fails (the state stays as it
+     * was carried over).
+     */
+    bool         solve_again();
+    /// Newton iterations of the last solve_again().
+    unsigned int last_solve_again = 0;
     /// Initial adhesion energy, aJ (negative).
     double initial_adhesion_energy() const
     {
@@ -123,6 +144,11 @@ namespace spatula
       /// The failed steps since the last jump: step size, alpha before.
       std::vector<std::pair<double, double>> failures;
     };
+
+    /// Constraints, matrix and vectors for the current dofs.
+    void setup_system();
+    /// One round of the flagged mesh change, carrying the vectors over.
+    void execute_mesh_change(const std::vector<dealii::Vector<double> *> &carried);
 
     /// Write (or, loading, restore) everything a resumed run needs.
     void transfer(Checkpoint &c, Stepping &s);
@@ -221,7 +247,14 @@ namespace spatula
     /// The softest mode at the last instability, where continuation starts.
     dealii::Vector<double>  unstable_mode;
     double                  Pi_a0 = 0.;
-    double                  D_fric = 0., W_ext = 0., W_visc = 0.;
+    double                  D_fric = 0., W_ext = 0., W_visc = 0., W_mesh = 0.;
+    /// With adaptive refinement: what decides the mesh, the refine and
+    /// coarsen flags of every mesh change so far (a resumed run replays
+    /// them to get the same cells and dof numbers), and the accepted steps
+    /// since the mesh was last checked.
+    std::unique_ptr<FrontRefinement<dim>> refinement;
+    std::vector<std::vector<char>>        mesh_changes;
+    unsigned int                          steps_since_check = 0;
     double                  current_stored_energy = 0.;
     double                  initial_eigenvalue = 0.;
     /// Wall time of the run before it was last resumed, and when it was.
