@@ -1262,7 +1262,8 @@ namespace spatula
             // The same rounds of refinement give the same cells and dofs.
             for (const auto &flags : mesh_changes)
               {
-                const std::size_t n = flags.size() / 2;
+                // Refine flags come first, dim per active cell.
+                const std::size_t n = dim * disc.triangulation.n_active_cells();
                 disc.triangulation.load_refine_flags(std::vector<bool>(flags.begin(), flags.begin() + n));
                 disc.triangulation.load_coarsen_flags(std::vector<bool>(flags.begin() + n, flags.end()));
                 execute_mesh_change({});

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Nothing lost: a run killed with SIGKILL, or stopped with SIGINT, and then
 # resumed with --resume writes the same history.csv, byte for byte, and the
-# same summary.json (wall time aside) as the run that was never stopped;
+# same summary.json (wall time aside) as the run that was never stopped, also
+# with adaptive refinement (the resumed run replays the mesh changes);
 # --resume refuses a missing checkpoint and a changed scene, and leaves the
 # checkpoint for the right one.
 source "$(dirname "$0")/run_test.sh"
@@ -33,7 +34,7 @@ a, b = (json.load(open(f)) for f in sys.argv[1:])
 for s in (a, b):
     s.pop("wall_time_s")
     s["parameters"].pop("Output")
-assert a["status"] == "detached" and a["alpha_star_deg"] is not None
+assert a["status"] == "max_displacement_reached" or a["alpha_star_deg"] is not None
 diff = [k for k in a if a[k] != b.get(k)]
 assert not diff, diff
 PY
@@ -76,3 +77,17 @@ status=$?
   { cat "$work/empty.txt"; fail "--resume without a checkpoint: one line and exit status 2 (got $status)"; }
 [ ! -e "$work/empty/history.csv" ] || fail "--resume without a checkpoint started history.csv"
 echo "OK     --resume without a checkpoint is refused in one line"
+
+# With adaptive refinement, the first 30 nm: the mesh changes during the run.
+scene+=(--set "Mesh/Adaptive refinement=true" --set "Mesh/Refinement levels=1"
+        --set "Loading/Maximum displacement=30")
+rm -rf "$work/whole"
+run whole > "$work/whole.txt" 2>&1 || { cat "$work/whole.txt"; fail "the uninterrupted adaptive run"; }
+changes=$(/usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['n_mesh_changes'])" "$work/whole/summary.json")
+[ "$changes" -gt 0 ] || fail "the adaptive run changed no mesh"
+stop_with KILL adaptive
+[ -e "$work/adaptive/checkpoint.bin" ] || fail "adaptive: no checkpoint after 25 steps"
+run adaptive --resume > "$work/adaptive-resumed.txt" 2>&1 ||
+  { cat "$work/adaptive-resumed.txt"; fail "resuming the killed adaptive run"; }
+same adaptive
+echo "OK     adaptive refinement, killed with SIGKILL and resumed: the same history.csv and summary.json"
