@@ -31,6 +31,10 @@ add_test(NAME spatula/fuzz
 add_test(NAME spatula/path_following
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/path_following.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})
 
+# Every scene shipped in parameters/ is valid and runs.
+add_test(NAME spatula/shipped_scenes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_scenes.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})
+
 # Without timings from an earlier run (a clean clone), ctest -j2 would start
 # the longest tests last; these are their measured seconds.
 set_tests_properties(tests/hard_peeling.release PROPERTIES COST 300)

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Every scene in parameters/ is valid input and runs its first nm of pull
+# (on 60 x 3 cells, unrotated, so that this stays quick); the presets
+# fast.prm and accurate.prm refine at the front as they say.
+source "$(dirname "$0")/run_test.sh"
+for prm in "$top"/parameters/*.prm; do
+  name=$(basename "$prm" .prm)
+  "$spatula" --set "Output/Directory=$work/$name" --set "Output/Verbose=false" \
+    --set "Mesh/Cells along length=60" --set "Mesh/Cells through height=3" \
+    --set "Loading/Shaft angle=0" --set "Loading/Maximum displacement=1" "$prm" \
+    > "$work/$name.txt" 2>&1 || { cat "$work/$name.txt"; fail "$name.prm does not run"; }
+  /usr/bin/python3 - "$work/$name/summary.json" "$name" <<'PY' || fail "$name.prm: summary.json"
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["status"] == "max_displacement_reached", s["status"]
+if sys.argv[2] in ("fast", "accurate"):
+    assert s["parameters"]["Mesh"]["Adaptive refinement"] == "true"
+    assert s["n_mesh_changes"] > 0, s["n_mesh_changes"]
+PY
+  echo "OK     parameters/$name.prm runs"
+done
