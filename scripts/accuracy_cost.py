@@ -56,10 +56,10 @@ def cases(scene):
           case(2, (120, 6), 6, levels=1), case(2, (60, 3), 6, levels=3),
           case(2, (120, 6), 6, levels=2), case(1, (120, 6), 4, levels=1),
           case(1, (120, 6), 4, levels=2), case(3, (120, 6), 8), case(2, (240, 12), 6),
-          case(2, (120, 6), 6, levels=3)]
+          case(3, (60, 3), 8, levels=2)]
     if scene == "I-30":
         c += [case(2, (60, 3), 6, levels=2, band=2), case(2, (60, 3), 6, levels=2, band=8),
-              case(2, (240, 12), 3), case(1, (480, 24), 4), case(2, (240, 12), 6, levels=1)]
+              case(2, (240, 12), 3), case(1, (480, 24), 4)]
     return c
 
 
@@ -84,11 +84,11 @@ def run(jobs, only, spatula):
 
 # Candidates for the converged reference of a scene, finest first; the first
 # that has run to detachment is used.
-REFERENCES = ["p2-120x6-q6-a3", "p2-240x12-q6-a1", "p3-120x6-q8",
-              "p2-240x12-q6"]
+REFERENCES = ["p2-60x3-q6-a3", "p2-120x6-q6-a2", "p3-120x6-q8", "p2-240x12-q6"]
 
 
-def load(scene):
+def load(scene, failed=None):
+    """The detached runs of a scene by case name; the others go to failed."""
     runs = {}
     prefix = scene + "-"
     for d in sorted(os.listdir(OUT)) if os.path.isdir(OUT) else []:
@@ -97,10 +97,11 @@ def load(scene):
             continue
         with open(path) as f:
             s = json.load(f)
-        if s["status"] != "detached":
-            print(f"accuracy_cost: {d} ended {s['status']}; left out", file=sys.stderr)
-            continue
         name = d[len(prefix):]
+        if s["status"] != "detached":
+            if failed is not None:
+                failed.append((name, s["status"], s.get("message", ""), s["wall_time_s"]))
+            continue
         mesh = s["parameters"]["Mesh"]
         runs[name] = {
             "name": name, "alpha": s["alpha_star_deg"], "F": s["F_res_max_nN"],
@@ -155,7 +156,8 @@ def report(doc, figure):
     fig, axes = plt.subplots(1, len(SCENES), figsize=(6 * len(SCENES), 4.5))
     summary = {}
     for ax, scene in zip(axes, SCENES):
-        runs = load(scene)
+        failed = []
+        runs = load(scene, failed)
         ref = next((runs[n] for n in REFERENCES if n in runs), None)
         if ref is None:
             lines += [f"## {scene}", "", "No reference run yet.", ""]
@@ -182,6 +184,9 @@ def report(doc, figure):
                 f"{r['alpha']:.4f} | {error} | "
                 f"{r['e_F']:.1e} | {r['e_d']:.3f} | {r['steps']} | {r['newton']} | "
                 f"{r['time']:.0f} | {'**yes**' if r in front else ''} |")
+        for name, status, message, seconds in failed:
+            lines.append(f"| {describe(name)} | | | {status} after {seconds:.0f} s: "
+                         f"{message.split(';')[0]} | | | | | | | |")
         # How the finest runs approach the reference.
         fine = sorted(rows, key=lambda r: r["e_alpha"])[:4]
         lines += ["", "Convergence of the reference: the runs nearest to it are " +
