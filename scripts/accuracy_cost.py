@@ -85,6 +85,10 @@ def run(jobs, only, spatula):
 # Candidates for the converged reference of a scene, finest first; the first
 # that has run to detachment is used.
 REFERENCES = ["p2-60x3-q6-a3", "p2-120x6-q6-a2", "p3-120x6-q8", "p2-240x12-q6"]
+# Runs that resolve the front as finely as the reference, in another way
+# (coarse mesh, degree): how far they are from it is how well it has
+# converged, and errors below that are not resolved.
+CHECKS = ["p2-120x6-q6-a2", "p3-60x3-q8-a2"]
 
 
 def load(scene, failed=None):
@@ -113,13 +117,15 @@ def load(scene, failed=None):
     return runs
 
 
-def pareto(rows):
-    """The rows no other row beats in both time and alpha* error."""
+def pareto(rows, floor):
+    """The rows no other row beats in both time and alpha* error; errors
+    below the floor count as equal."""
     front, best = [], float("inf")
     for r in sorted(rows, key=lambda r: (r["time"], r["e_alpha"])):
-        if r["e_alpha"] < best:
+        e = max(r["e_alpha"], floor)
+        if e < best:
             front.append(r)
-            best = r["e_alpha"]
+            best = e
     return front
 
 
@@ -167,7 +173,9 @@ def report(doc, figure):
             r["e_alpha"] = abs(r["alpha"] - ref["alpha"])
             r["e_F"] = abs(r["F"] - ref["F"]) / ref["F"]
             r["e_d"] = abs(r["ubar_d"] - ref["ubar_d"])
-        front = pareto(rows)
+        checks = [runs[n] for n in CHECKS if n in runs and runs[n] is not ref]
+        floor = max((r["e_alpha"] for r in checks), default=0.)
+        front = pareto(rows, floor)
         summary[scene] = (runs, ref, rows, front)
         title = {"I-30": "Type I at 30°", "III-85": "Type III at 85°"}[scene]
         lines += [f"## {title}", "",
@@ -187,11 +195,11 @@ def report(doc, figure):
         for name, status, message, seconds in failed:
             lines.append(f"| {describe(name)} | | | {status} after {seconds:.0f} s: "
                          f"{message.split(';')[0]} | | | | | | | |")
-        # How the finest runs approach the reference.
-        fine = sorted(rows, key=lambda r: r["e_alpha"])[:4]
-        lines += ["", "Convergence of the reference: the runs nearest to it are " +
-                  "; ".join(f"{describe(r['name'])} at {r['e_alpha']:.4f}°" for r in fine) +
-                  ".", ""]
+        lines += ["", "Convergence of the reference: the runs that resolve the front as "
+                  "finely in another way are " +
+                  "; ".join(f"{describe(r['name'])} at {r['e_alpha']:.4f}°" for r in checks) +
+                  f" from it, so errors below {floor:.4f}° are not resolved (the Pareto front "
+                  "counts them as equal).", ""]
         # Adaptive against uniform at equal accuracy.
         uniform = [r for r in rows if not r["adaptive"]]
         for r in sorted((r for r in rows if r["adaptive"]), key=lambda r: r["time"]):
@@ -211,11 +219,16 @@ def report(doc, figure):
             pts = [r for r in rows if r["adaptive"] == adaptive and r["e_alpha"] > 0]
             ax.loglog([r["time"] for r in pts], [r["e_alpha"] for r in pts], marker,
                       label="adaptive" if adaptive else "uniform", alpha=0.8)
-        ax.loglog([r["time"] for r in front], [max(r["e_alpha"], 1e-5) for r in front],
+        ax.loglog([r["time"] for r in front], [max(r["e_alpha"], 1e-6) for r in front],
                   "k-", lw=1, label="Pareto front")
         for r in front:
-            ax.annotate(r["name"], (r["time"], max(r["e_alpha"], 1e-5)), fontsize=6,
+            ax.annotate(r["name"], (r["time"], max(r["e_alpha"], 1e-6)), fontsize=6,
                         xytext=(3, 3), textcoords="offset points")
+        if floor > 0:
+            ax.axhspan(1e-6, floor, color="grey", alpha=0.15, lw=0,
+                       label="not resolved by the reference")
+        ax.set_ylim(bottom=max(1e-5, 0.3 * min((r["e_alpha"] for r in rows if r["e_alpha"] > 0),
+                                               default=1e-5)))
         ax.axhline(0.5, color="grey", ls=":", lw=0.8)
         ax.axhline(0.02, color="grey", ls="--", lw=0.8)
         ax.set_xlabel("wall time of the run (s, one core)")
@@ -246,7 +259,15 @@ def report(doc, figure):
                 for s in SCENES)
             lines.append(f"- {label} (α\* within {bound}°): {describe(n)}: errors {errors}; "
                          f"{cost[n]:.0f} s for both.")
-        lines.append("")
+        default = "p2-240x12-q6"
+        if all(default in summary[sc][0] for sc in SCENES):
+            lines.append("- default (`parameters/default.prm`, the reference study's uniform "
+                         "mesh): errors " + ", ".join(
+                             f"{sc} {summary[sc][0][default]['e_alpha']:.4f}°" for sc in SCENES) +
+                         f"; {sum(summary[sc][0][default]['time'] for sc in SCENES):.0f} s "
+                         "for both.")
+        lines += ["", "`parameters/fast.prm` and `parameters/accurate.prm` are these "
+                  "discretisations on the reference scene.", ""]
     lines += ["![error against time](results/accuracy-cost.png)", ""]
     with open(doc, "w") as f:
         f.write("\n".join(lines))
