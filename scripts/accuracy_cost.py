@@ -158,7 +158,12 @@ def report(doc, figure):
              "machine during most of them, so times are good to about 20 %. "
              "*Changes* counts the mesh changes of adaptive runs; *dofs* is the largest "
              "number during the run. Pareto: no other run is both faster and more "
-             "accurate in α\*.", ""]
+             "accurate in α\*.", "",
+             "Provenance: the runs of p = 2, 60 × 3 refined once and twice were rerun "
+             "after two fixes to adaptive runs (the jump test compares Π_a on one mesh; "
+             "the mesh follows the cohesive zones of both the converged state and the "
+             "attempt); their α\* moved by at most 0.0001° (25.6871 → 25.6872°, "
+             "24.9676 → 24.9675°). The other adaptive runs are from before the fixes.", ""]
     fig, axes = plt.subplots(1, len(SCENES), figsize=(6 * len(SCENES), 4.5))
     summary = {}
     for ax, scene in zip(axes, SCENES):

@@ -607,7 +607,7 @@ namespace spatula
       prm.declare_entry("Refinement interval",
                         "1",
                         Integer(1),
-                        "Accepted load steps between two checks whether the "
+                        "Converged load steps between two checks whether the "
                         "mesh still follows the front (>= 1).");
       prm.leave_subsection();
     }

@@ -85,7 +85,7 @@ namespace spatula
     TimerOutput::Scope t(timer, "assembly (residual)");
     assembly.residual(u, residual_raw);
     records.push_back(observe(residual_raw));
-    Pi_a0 = records.back().Pi_a;
+    Pi_a0 = converged_Pi_a = records.back().Pi_a;
   }
 
   template <int dim>
@@ -140,7 +140,12 @@ namespace spatula
   {
     if (!refinement)
       return false;
-    const auto zone = refinement->cohesive_zone(disc.pad.X, assembly.pad_positions(at));
+    // The zone of the converged state too: a step that is then cut must
+    // not have coarsened the front it goes back to.
+    auto       zone = refinement->cohesive_zone(disc.pad.X, assembly.pad_positions(at));
+    const auto here = refinement->cohesive_zone(disc.pad.X, assembly.pad_positions(u));
+    zone.insert(zone.end(), here.begin(), here.end());
+    std::sort(zone.begin(), zone.end());
     if (zone.empty() || !refinement->needs_change(disc.triangulation, zone) ||
         !refinement->flag(disc.triangulation, zone))
       return false;
@@ -188,16 +193,25 @@ namespace spatula
       TimerOutput::Scope t(timer, "assembly (residual)");
       assembly.residual(u, residual_raw);
     }
-    grip_reaction.resize(disc.grip_dofs.size());
+    // If the grip cells changed, all reactions come from the carried state,
+    // not a mix of old and new nodes.
+    std::vector<double> kept(disc.grip_dofs.size());
+    bool                all_kept = true;
     for (unsigned int k = 0; k < disc.grip_dofs.size(); ++k)
       {
         const auto it = reaction.find({disc.grip_dof_support[k][0],
                                        disc.grip_dof_support[k][dim - 1],
                                        disc.grip_dof_component[k]});
-        grip_reaction[k] = it != reaction.end() ? it->second : residual_raw(disc.grip_dofs[k]);
+        all_kept = all_kept && it != reaction.end();
+        kept[k]  = it != reaction.end() ? it->second : residual_raw(disc.grip_dofs[k]);
       }
+    if (!all_kept)
+      for (unsigned int k = 0; k < kept.size(); ++k)
+        kept[k] = residual_raw(disc.grip_dofs[k]);
+    grip_reaction = kept;
     const double before   = current_stored_energy;
     current_stored_energy = stored_energy(u);
+    converged_Pi_a        = adhesion_energy(assembly.pad_positions(u));
     W_mesh += current_stored_energy - before;
     recent.clear();
     if (prm.output.verbose)
@@ -507,6 +521,7 @@ namespace spatula
     if (jump)
       W_visc += (W_ext - W_prev) - (c.stored_energy - current_stored_energy) - (D_fric - D_prev);
     current_stored_energy = c.stored_energy;
+    converged_Pi_a        = c.Pi_a;
     residual_raw          = c.residual_raw;
     u                     = v;
     level                 = next;
@@ -568,7 +583,7 @@ namespace spatula
   typename PeelingProblem<dim>::Snapshot PeelingProblem<dim>::snapshot() const
   {
     Snapshot s{u, velocity, residual_raw, level, grip_reaction, nullptr,
-               D_fric, W_ext, W_visc, current_stored_energy};
+               D_fric, W_ext, W_visc, current_stored_energy, converged_Pi_a};
     if (friction)
       s.history = std::make_unique<ContactHistory>(friction->history);
     return s;
@@ -588,6 +603,7 @@ namespace spatula
     W_ext                 = s.W_ext;
     W_visc                = s.W_visc;
     current_stored_energy = s.stored_energy;
+    converged_Pi_a        = s.Pi_a;
   }
 
   /**
@@ -1068,7 +1084,14 @@ namespace spatula
                 // On the mesh that follows the front the same step is solved again.
                 if (follow_front(attempt.u, {&attempt.u}))
                   {
-                    if (!solve_again() && prm.output.verbose)
+                    if (solve_again())
+                      {
+                        // The snapshots of the old mesh are gone; path
+                        // following starts at the latest from here.
+                        if (prm.path_following.enabled && !rotating)
+                          recent.push_back(snapshot());
+                      }
+                    else if (prm.output.verbose)
                       std::cout << "      note: the last converged state does not converge "
                                    "again on the new mesh; the step goes on from it"
                                 << std::endl;
@@ -1087,12 +1110,12 @@ namespace spatula
             const bool jumped =
               attempt.newton.converged &&
               (std::abs(candidate.released) > jump_energy || candidate.detached ||
-               (st.peel_rate >= 0. && std::abs(candidate.Pi_a - records.back().Pi_a) >
+               (st.peel_rate >= 0. && std::abs(candidate.Pi_a - converged_Pi_a) >
                                      jump_energy + prm.step_control.jump_peel_rate * st.peel_rate * ds));
 
             if (attempt.newton.converged && !jumped)
               {
-                st.peel_rate = std::abs(candidate.Pi_a - records.back().Pi_a) / ds;
+                st.peel_rate = std::abs(candidate.Pi_a - converged_Pi_a) / ds;
                 accept(attempt, candidate, next, ds, st.cuts, false);
                 st.cuts = 0;
                 control.succeeded(attempt.newton.iterations);
@@ -1306,6 +1329,7 @@ namespace spatula
     c.transfer(W_ext);
     c.transfer(W_visc);
     c.transfer(current_stored_energy);
+    c.transfer(converged_Pi_a);
     c.transfer(initial_eigenvalue);
     c.transfer(records);
 

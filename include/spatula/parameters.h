@@ -127,7 +127,7 @@ namespace spatula
       /// Reference distance from the cohesive zone refined to the top
       /// level; each further band of this width is one level coarser.
       double       refinement_band         = 4.;
-      /// Accepted steps between two checks of where the front is.
+      /// Converged steps between two checks of where the front is.
       unsigned int refinement_interval     = 1;
 
       static void declare(dealii::ParameterHandler &prm);

@@ -128,7 +128,7 @@ namespace spatula
       Level                           level;
       std::vector<double>             grip_reaction;
       std::unique_ptr<ContactHistory> history;
-      double                          D_fric, W_ext, W_visc, stored_energy;
+      double                          D_fric, W_ext, W_visc, stored_energy, Pi_a;
     };
 
     /// Where the stepping through the stages stands between two steps.
@@ -256,6 +256,8 @@ namespace spatula
     std::vector<std::vector<char>>        mesh_changes;
     unsigned int                          steps_since_check = 0;
     double                  current_stored_energy = 0.;
+    /// Pi_a of the converged state, on the current mesh.
+    double                  converged_Pi_a = 0.;
     double                  initial_eigenvalue = 0.;
     /// Wall time of the run before it was last resumed, and when it was.
     double                                earlier_wall_time = 0.;
