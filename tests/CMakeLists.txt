@@ -46,3 +46,8 @@ set_tests_properties(tests/penalty.release PROPERTIES COST 146)
 set_tests_properties(tests/adaptive_refinement.release PROPERTIES COST 130)
 set_tests_properties(spatula/resume PROPERTIES COST 90)
 set_tests_properties(spatula/fuzz PROPERTIES COST 109)
+
+# ctest -j2 runs two tests at once; OpenBLAS threads would then fight over
+# the two cores (one factorisation 7 x slower, doc/performance.md).
+get_property(spatula_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${spatula_tests} PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
