@@ -991,7 +991,6 @@ namespace spatula
         transfer(c, st);
       }
     history_writer = std::make_unique<HistoryWriter>(prm.output.directory + "/history.csv");
-    summary.n_dofs = std::max<unsigned int>(summary.n_dofs, disc.dof_handler.n_dofs());
     summary.Pi_a0  = Pi_a0;
     if (resume)
       {
