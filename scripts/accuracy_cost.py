@@ -28,7 +28,7 @@ SCENES = {
 }
 
 
-def case(p, cells, q, levels=0, band=None, max_step=None):
+def case(p, cells, q, levels=0, band=None, max_step=None, theta=None):
     name = f"p{p}-{cells[0]}x{cells[1]}-q{q}"
     s = {"Mesh/Polynomial degree": p, "Mesh/Cells along length": cells[0],
          "Mesh/Cells through height": cells[1], "Mesh/Pad quadrature points": q}
@@ -38,6 +38,9 @@ def case(p, cells, q, levels=0, band=None, max_step=None):
         if band is not None:
             name += f"-b{band:g}"
             s["Mesh/Refinement band"] = band
+        if theta is not None:
+            name += f"-k{theta:g}"
+            s["Mesh/Bulk refinement threshold"] = theta
     if max_step is not None:
         name += f"-s{max_step:g}"
         s["Step control/Maximum step"] = max_step
@@ -59,7 +62,9 @@ def cases(scene):
           case(3, (60, 3), 8, levels=2)]
     if scene == "I-30":
         c += [case(2, (60, 3), 6, levels=2, band=2), case(2, (60, 3), 6, levels=2, band=8),
-              case(2, (240, 12), 3), case(1, (480, 24), 4)]
+              case(2, (240, 12), 3), case(1, (480, 24), 4), case(1, (960, 48), 4)]
+    # What the bulk error estimate adds to the accurate preset.
+    c += [case(2, (60, 3), 6, levels=2, theta=t) for t in (1, 0.1, 0.01)]
     return c
 
 
@@ -138,6 +143,8 @@ def describe(name):
             text += f", adaptive {p[1:]} level{'s' if p[1:] != '1' else ''}"
         elif p[0] == "b":
             text += f", band {p[1:]} nm"
+        elif p[0] == "k":
+            text += f", bulk estimate theta = {p[1:]}"
         elif p[0] == "s":
             text += f", max step {p[1:]} nm"
     return text

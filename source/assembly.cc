@@ -198,6 +198,10 @@ namespace spatula
                    discretisation.pad_quadrature,
                    update_gradients | update_JxW_values),
       Copy(discretisation.fe.n_dofs_per_cell()));
+    // A hanging node's share goes to the nodes it hangs on, so that the
+    // entries of the grip dofs are their reactions even where a refined cell
+    // borders the grip.
+    discretisation.hanging_node_constraints.condense(R);
     return ok;
   }
 

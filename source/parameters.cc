@@ -604,6 +604,16 @@ namespace spatula
                         "attracts with at least 1 % of its largest traction) "
                         "that is refined to the top level; each further band "
                         "of this width is one level coarser.");
+      prm.declare_entry("Bulk refinement threshold",
+                        "0",
+                        Double(0.),
+                        "theta >= 0 of the bulk error estimate (Kelly, on the "
+                        "displacement), which refines cells away from the front "
+                        "too: a cell gets the level at which its estimated error "
+                        "is at most theta times that of the worst cell refined "
+                        "to the top level (errors scaled as h^(p+1)). 0 leaves "
+                        "the estimate out (not computed); doc/accuracy-cost.md "
+                        "has what it buys.");
       prm.declare_entry("Refinement interval",
                         "1",
                         Integer(1),
@@ -623,6 +633,7 @@ namespace spatula
       refinement_levels     = prm.get_integer("Refinement levels");
       refinement_band       = prm.get_double("Refinement band");
       refinement_interval   = prm.get_integer("Refinement interval");
+      bulk_refinement_threshold = prm.get_double("Bulk refinement threshold");
       prm.leave_subsection();
       if (!(refinement_band > 0.))
         throw InputError("entry 'Mesh/Refinement band' = " + format_number(refinement_band) +

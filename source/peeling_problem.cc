@@ -146,8 +146,15 @@ namespace spatula
     const auto here = refinement->cohesive_zone(disc.pad.X, assembly.pad_positions(u));
     zone.insert(zone.end(), here.begin(), here.end());
     std::sort(zone.begin(), zone.end());
-    if (zone.empty() || !refinement->needs_change(disc.triangulation, zone) ||
-        !refinement->flag(disc.triangulation, zone))
+    if (zone.empty())
+      return false;
+    std::vector<double> bulk;
+    {
+      TimerOutput::Scope t(timer, "error estimate");
+      bulk = refinement->bulk_levels(disc.dof_handler, u);
+    }
+    if (!refinement->needs_change(disc.triangulation, zone, bulk) ||
+        !refinement->flag(disc.triangulation, zone, bulk))
       return false;
     TimerOutput::Scope t(timer, "mesh changes");
 
@@ -175,7 +182,8 @@ namespace spatula
         mesh_changes.push_back(std::move(flags));
         execute_mesh_change(all);
         ++summary.n_mesh_changes;
-        if (!refinement->flag(disc.triangulation, zone))
+        bulk = refinement->bulk_levels(disc.dof_handler, u);
+        if (!refinement->flag(disc.triangulation, zone, bulk))
           break;
       }
     for (const auto &cell : disc.triangulation.active_cell_iterators())

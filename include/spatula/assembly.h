@@ -27,7 +27,8 @@ namespace spatula
               const NeoHookean<dim>                  &material,
               const std::vector<const PadEffect<dim> *> &effects);
 
-    /// R(u) without constraints (reactions sit in the grip rows). Returns
+    /// R(u) with the shares of hanging nodes moved to the nodes they hang
+    /// on, and no other constraints (reactions sit in the grip rows). Returns
     /// false where u is inadmissible (J <= 0, a pad point at d <= 0).
     bool residual(const dealii::Vector<double> &u, dealii::Vector<double> &R) const;
 

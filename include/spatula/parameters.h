@@ -127,6 +127,8 @@ namespace spatula
       /// Reference distance from the cohesive zone refined to the top
       /// level; each further band of this width is one level coarser.
       double       refinement_band         = 4.;
+      /// theta of the bulk error estimate; 0 leaves it out.
+      double       bulk_refinement_threshold = 0.;
       /// Converged steps between two checks of where the front is.
       unsigned int refinement_interval     = 1;
 
