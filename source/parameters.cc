@@ -346,6 +346,15 @@ namespace spatula
                         "Penalty stiffness eps_t of the regularised sticking "
                         "constraint in GPa/nm (> 0); 100 E / 1 nm by default. "
                         "Results must not depend on it.");
+      prm.declare_entry("Cut-off smoothing",
+                        "0",
+                        Double(),
+                        "Width delta in nm, in [0, 0.1], below d_cut over which the "
+                        "sliding threshold is blended to zero by a cubic, so that "
+                        "it has no kink at d_cut. 0 is Model EA as published. "
+                        "With s_cut = 0 the kink lies at d_eq, where the attached "
+                        "pad rests, and Newton can stall on it; 0.01 passes "
+                        "(doc/verification.md).");
       prm.leave_subsection();
     }
 
@@ -356,6 +365,7 @@ namespace spatula
       coefficient = prm.get_double("Coefficient");
       s_cut       = prm.get_double("s_cut");
       penalty     = prm.get_double("Penalty");
+      cut_off_smoothing = prm.get_double("Cut-off smoothing");
       prm.leave_subsection();
       require(coefficient >= 0,
               "Friction/Coefficient",
@@ -363,6 +373,10 @@ namespace spatula
               "a coefficient >= 0");
       require(s_cut >= 0 && s_cut <= 1, "Friction/s_cut", s_cut, "a value in [0, 1]");
       require(penalty > 0, "Friction/Penalty", penalty, "a stiffness > 0 GPa/nm");
+      require(cut_off_smoothing >= 0 && cut_off_smoothing <= 0.1,
+              "Friction/Cut-off smoothing",
+              cut_off_smoothing,
+              "a width in [0, 0.1] nm");
     }
 
     double Loading::pull_angle() const

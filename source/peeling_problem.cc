@@ -66,7 +66,8 @@ namespace spatula
                  std::make_unique<FrictionEffect<dim>>(FrictionLaw(adhesion_law,
                                                                    prm.friction.coefficient,
                                                                    prm.friction.s_cut,
-                                                                   prm.friction.penalty),
+                                                                   prm.friction.penalty,
+                                                                   prm.friction.cut_off_smoothing),
                                                        x_of(disc.pad.X)) :
                  nullptr)
     , assembly(disc, material, effects_of<dim>(adhesion.get(), friction.get()))

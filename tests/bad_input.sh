@@ -89,6 +89,8 @@ expect "--set without =" "expected \"Subsection/Entry=value\"" -- --set "Geometr
 expect "no scene" "no scene file given" --
 expect "adaptivity without adhesion" "'Mesh/Adaptive refinement' = true needs 'Adhesion/Enabled' = true" -- --set "Mesh/Adaptive refinement=true" --set "Friction/Enabled=false" --set "Adhesion/Enabled=false" empty.prm
 expect "refinement band of zero" "'Mesh/Refinement band' = 0; allowed: a width in nm > 0" -- --set "Mesh/Refinement band=0" empty.prm
+expect "negative bulk threshold" "'Mesh/Bulk refinement threshold'.*allowed" -- --set "Mesh/Bulk refinement threshold=-1" empty.prm
+expect "cut-off smoothing too wide" "'Friction/Cut-off smoothing' = 0.5 is out of range; allowed: a width in \[0, 0.1\] nm" -- --set "Friction/Cut-off smoothing=0.5" empty.prm
 expect "refinement levels out of range" "'Mesh/Refinement levels'.*allowed" -- --set "Mesh/Refinement levels=0" empty.prm
 touch "$work/afile"
 expect "unwritable output directory" "'Output/Directory' = 'afile/out' cannot be written \(Not a directory\); allowed: a directory that can be created and written" -- --set "Output/Directory=afile/out" empty.prm

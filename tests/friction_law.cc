@@ -1,6 +1,7 @@
 // Model EA's return map (model.md §4): stick below the sliding threshold,
-// slip at it, the anchor update, no friction beyond d_cut, and the tangent
-// against finite differences in stick and in slip.
+// slip at it, the anchor update, no friction beyond d_cut, the tangent
+// against finite differences in stick and in slip, and the smoothed cut-off
+// (Friction/Cut-off smoothing).
 
 #include <spatula/friction_law.h>
 
@@ -73,4 +74,45 @@ int main()
                  testing::values(e_stick));
   testing::check(e_slip < 1e-6, "slip tangent against finite differences (non-symmetric)",
                  testing::values(e_slip));
+
+  // The smoothed cut-off at s_cut = 0, where the kink would sit at d_eq.
+  const double               delta = 0.01;
+  const spatula::FrictionLaw sharp(adhesion, 0.3, 0., 200.);
+  const spatula::FrictionLaw smooth(adhesion, 0.3, 0., 200., delta);
+  const double               c = smooth.d_cut, h = 1e-7;
+  testing::check(smooth.threshold(c - delta - 1e-3) == sharp.threshold(c - delta - 1e-3) &&
+                   smooth.threshold(c) == 0. &&
+                   smooth.threshold(c - 0.5 * delta) < sharp.threshold(c - 0.5 * delta) &&
+                   smooth.threshold(c - 0.5 * delta) > 0.,
+                 "smoothed: unchanged below d_cut - delta, zero at d_cut, between 0 and the "
+                 "sharp threshold in the blend");
+  const double kink_sharp  = std::abs(sharp.threshold_slope(c - h));
+  const double kink_smooth = std::abs(smooth.threshold_slope(c - h));
+  const double join = std::abs(smooth.threshold_slope(c - delta + h) -
+                               smooth.threshold_slope(c - delta - h));
+  testing::check(kink_sharp > 1. && kink_smooth < 1e-4 * kink_sharp &&
+                   join < 1e-4 * kink_sharp,
+                 "its slope is continuous at d_cut - delta and goes to 0 at d_cut (the sharp "
+                 "law's jumps there)",
+                 testing::values(kink_sharp, kink_smooth, join));
+  const auto fd_smooth = [&](const double g, const double d) {
+    const auto   r  = smooth.evaluate(g, d);
+    const double e  = 1e-8;
+    const double dd = (smooth.evaluate(g, d + e).traction - smooth.evaluate(g, d - e).traction) /
+                      (2 * e);
+    return std::abs(dd - r.d_dd) / (std::abs(r.d_dd) + 1e-3);
+  };
+  double e_blend = 0.;
+  for (const double t : {0.1, 0.4, 0.7, 0.95})
+    {
+      const double d = c - delta + t * delta;
+      const double g = 5. * smooth.threshold(d) / 200.;
+      e_blend        = std::max({e_blend, fd_smooth(g, d), fd_smooth(-g, d)});
+      const auto b   = smooth.evaluate_on_branch(g, d, ContactState::slip, 1.);
+      e_blend        = std::max(e_blend, std::abs(b.d_dd - smooth.evaluate(g, d).d_dd));
+    }
+  testing::check(e_blend < 1e-6,
+                 "slip tangent in the blend against finite differences, on and off the "
+                 "held branch",
+                 testing::values(e_blend));
 }

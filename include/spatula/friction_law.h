@@ -22,6 +22,13 @@ namespace spatula
    * and sticking is regularised by a penalty eps_t on the tangential gap
    * g = xi - xi0 to the anchor xi0. The return map is a pure function of the
    * current (xi, d) and the committed anchor.
+   *
+   * The threshold has a kink at d_cut (its slope jumps from mu_s T_n'(d_cut)
+   * to 0), except for s_cut = 1 where T_n' vanishes. With s_cut = 0 the kink
+   * sits at d_eq, where the attached pad rests, and Newton can stall on it.
+   * A smoothing width delta > 0 blends the threshold to zero over
+   * [d_cut - delta, d_cut] with the cubic w(x) = 1 - 3x^2 + 2x^3, which makes
+   * it C1; delta = 0 is Model EA as published.
    */
   class FrictionLaw
   {
@@ -37,10 +44,12 @@ namespace spatula
     FrictionLaw(const AdhesionLaw &adhesion,
                 const double       coefficient,
                 const double       s_cut,
-                const double       penalty)
+                const double       penalty,
+                const double       smoothing = 0.)
       : adhesion(adhesion)
       , coefficient(coefficient)
       , penalty(penalty)
+      , smoothing(smoothing)
       , d_cut(s_cut * adhesion.maximum_attraction_gap() +
               (1. - s_cut) * adhesion.equilibrium_gap())
       , traction_at_cut(adhesion.traction(d_cut))
@@ -48,7 +57,26 @@ namespace spatula
 
     double threshold(const double d) const
     {
-      return d < d_cut ? coefficient * (adhesion.traction(d) - traction_at_cut) : 0.;
+      if (d >= d_cut)
+        return 0.;
+      const double t = coefficient * (adhesion.traction(d) - traction_at_cut);
+      if (d <= d_cut - smoothing)
+        return t;
+      const double x = (d - d_cut + smoothing) / smoothing;
+      return t * (1. - x * x * (3. - 2. * x));
+    }
+
+    /// dT_sl / dd.
+    double threshold_slope(const double d) const
+    {
+      if (d >= d_cut)
+        return 0.;
+      const double dt = coefficient * adhesion.stiffness(d);
+      if (d <= d_cut - smoothing)
+        return dt;
+      const double t = coefficient * (adhesion.traction(d) - traction_at_cut);
+      const double x = (d - d_cut + smoothing) / smoothing;
+      return dt * (1. - x * x * (3. - 2. * x)) - t * 6. * x * (1. - x) / smoothing;
     }
 
     /**
@@ -67,8 +95,7 @@ namespace spatula
       if (std::abs(trial) < limit * (1. - 1e-10))
         return {trial, -penalty, 0., ContactState::stick};
       const double s = g > 0 ? 1. : -1.;
-      return {-s * limit, 0., -s * coefficient * adhesion.stiffness(d),
-              ContactState::slip};
+      return {-s * limit, 0., -s * threshold_slope(d), ContactState::slip};
     }
 
     /**
@@ -88,8 +115,7 @@ namespace spatula
             return {-penalty * g, -penalty, 0., state};
           case ContactState::slip:
             if (d < d_cut)
-              return {-direction * threshold(d), 0.,
-                      -direction * coefficient * adhesion.stiffness(d), state};
+              return {-direction * threshold(d), 0., -direction * threshold_slope(d), state};
             return {0., 0., 0., state};
           default:
             return {0., 0., 0., state};
@@ -113,6 +139,7 @@ namespace spatula
     const AdhesionLaw adhesion;
     const double      coefficient;
     const double      penalty;
+    const double      smoothing; ///< delta in nm
     const double      d_cut;
     const double      traction_at_cut;
   };

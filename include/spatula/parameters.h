@@ -62,6 +62,8 @@ namespace spatula
       double coefficient = 0.3;
       double s_cut       = 1.0;
       double penalty     = 200.;
+      /// Width in nm below d_cut over which the threshold is blended to 0.
+      double cut_off_smoothing = 0.;
 
       static void declare(dealii::ParameterHandler &prm);
       void        parse(dealii::ParameterHandler &prm);
