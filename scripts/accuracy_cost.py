@@ -109,7 +109,8 @@ def load(scene, failed=None):
         name = d[len(prefix):]
         if s["status"] != "detached":
             if failed is not None:
-                failed.append((name, s["status"], s.get("message", ""), s["wall_time_s"]))
+                failed.append((name, s["status"], s.get("message", ""), s["wall_time_s"],
+                               last_ubar(os.path.join(OUT, d, "history.csv"))))
             continue
         mesh = s["parameters"]["Mesh"]
         runs[name] = {
@@ -120,6 +121,16 @@ def load(scene, failed=None):
             "adaptive": mesh["Adaptive refinement"] == "true",
         }
     return runs
+
+
+def last_ubar(history):
+    """The pull of the last converged step of a run, from its history.csv."""
+    try:
+        with open(history) as f:
+            rows = f.read().split("\n")
+        return float([r for r in rows if r][-1].split(",")[1])
+    except (OSError, ValueError, IndexError):
+        return float("nan")
 
 
 def pareto(rows, floor):
@@ -170,7 +181,13 @@ def report(doc, figure):
              "after two fixes to adaptive runs (the jump test compares Π_a on one mesh; "
              "the mesh follows the cohesive zones of both the converged state and the "
              "attempt); their α\* moved by at most 0.0001° (25.6871 → 25.6872°, "
-             "24.9676 → 24.9675°). The other adaptive runs are from before the fixes.", ""]
+             "24.9676 → 24.9675°). The other adaptive runs are from before the fixes. "
+             "A later fix (the grip reactions of hanging nodes) changes only runs whose "
+             "cells at the grip are refined, which none of the table's are; the runs "
+             "with the bulk estimate are from after it. The uniform 960 × 48 mesh of "
+             "degree 1 (94 178 dofs) was stopped after 54 min: from ū ≈ 31 nm, where the "
+             "pad goes from stick to slip point by point, it needed steps of 0.01 nm with "
+             "up to 25 Newton iterations each.", ""]
     fig, axes = plt.subplots(1, len(SCENES), figsize=(6 * len(SCENES), 4.5))
     summary = {}
     for ax, scene in zip(axes, SCENES):
@@ -204,9 +221,9 @@ def report(doc, figure):
                 f"{r['alpha']:.4f} | {error} | "
                 f"{r['e_F']:.1e} | {r['e_d']:.3f} | {r['steps']} | {r['newton']} | "
                 f"{r['time']:.0f} | {'**yes**' if r in front else ''} |")
-        for name, status, message, seconds in failed:
-            lines.append(f"| {describe(name)} | | | {status} after {seconds:.0f} s: "
-                         f"{message.split(';')[0]} | | | | | | | |")
+        for name, status, message, seconds, ubar in failed:
+            lines.append(f"| {describe(name)} | | | {status} after {seconds:.0f} s at "
+                         f"ū = {ubar:.2f} nm: {message.split(';')[0]} | | | | | | | |")
         lines += ["", "Convergence of the reference: the runs that resolve the front as "
                   "finely in another way are " +
                   "; ".join(f"{describe(r['name'])} at {r['e_alpha']:.4f}°" for r in checks) +
@@ -280,10 +297,61 @@ def report(doc, figure):
                          "for both.")
         lines += ["", "`parameters/fast.prm` and `parameters/accurate.prm` are these "
                   "discretisations on the reference scene.", ""]
+    if "I-30" in summary:
+        lines += bulk_estimate(summary["I-30"][0]) + hp(summary["I-30"][0])
     lines += ["![error against time](results/accuracy-cost.png)", ""]
     with open(doc, "w") as f:
         f.write("\n".join(lines))
     print(f"accuracy_cost: wrote {doc} and {figure}")
+
+
+def bulk_estimate(runs):
+    """What the Kelly estimate adds to the accurate preset (Type I at 30)."""
+    base = runs.get("p2-60x3-q6-a2")
+    with_k = sorted((r for n, r in runs.items() if n.startswith("p2-60x3-q6-a2-k")),
+                    key=lambda r: -float(r["name"].split("-k")[1]))
+    if base is None or not with_k:
+        return []
+    lines = ["## The bulk error estimate", "",
+             "`Mesh/Bulk refinement threshold` θ on the accurate preset (p = 2, 60 × 3, "
+             "2 levels), Type I at 30°. The estimate is largest at the corners of the grip "
+             "(a clamped edge) and in the pad layer near the front, so that is where it "
+             "refines besides the front. These runs shared the two cores with two or three "
+             "others, so their times are not comparable to the table's; the Newton "
+             "iterations are.", "",
+             "| θ | α\* (°) | error α\* (°) | dofs | changes | steps | Newton | time (s) |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in [base] + with_k:
+        theta = r["name"].split("-k")[1] if "-k" in r["name"] else "0 (off)"
+        lines.append(f"| {theta} | {r['alpha']:.4f} | {r['e_alpha']:.4f} | {r['dofs']} | "
+                     f"{r['changes']} | {r['steps']} | {r['newton']} | {r['time']:.0f} |")
+    spread = max(abs(r["alpha"] - base["alpha"]) for r in with_k)
+    lines += ["", f"α\* moves by at most {spread:.4f}° while the largest mesh grows to "
+              f"{max(r['dofs'] for r in with_k)} dofs (from {base['dofs']}): what limits "
+              "α\* is the front, which the cohesive-zone indicator already resolves, so "
+              "the estimate stays off by default.", ""]
+    return lines
+
+
+def hp(runs):
+    """Whether a higher degree only in the pad layer could pay, from the
+    runs of degree 2 and 3 at the front."""
+    p2, p3, p2_3 = (runs.get(n) for n in ("p2-60x3-q6-a2", "p3-60x3-q8-a2", "p2-60x3-q6-a3"))
+    if not (p2 and p3 and p2_3):
+        return []
+    return ["## A higher degree in the pad layer (hp)", "",
+            f"Not implemented; the runs say when it could pay. On 60 × 3 refined twice, "
+            f"degree 3 everywhere instead of 2 takes the α\* error from "
+            f"{p2['e_alpha']:.4f}° to {p3['e_alpha']:.4f}° for {p3['time'] / p2['time']:.1f} "
+            f"× the time ({p3['time']:.0f} s against {p2['time']:.0f} s, {p3['dofs']} "
+            f"against {p2['dofs']} dofs); a third level at degree 2 instead reaches the "
+            f"reference in {p2_3['time']:.0f} s. Degree 3 only in the pad layer (one of "
+            "the three cell rows, and the refined cells at the front) would keep most of "
+            "that gain for roughly half the extra dofs (an estimate, not a run), which "
+            "could put it on the Pareto front only below about 0.002°: ten times finer "
+            "than the accurate preset's bound of 0.02°, which degree 2 already meets "
+            f"({p2['e_alpha']:.4f}° in {p2['time']:.0f} s). The program therefore has one "
+            "degree for all cells (`Mesh/Polynomial degree`).", ""]
 
 
 def main():
