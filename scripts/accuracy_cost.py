@@ -64,7 +64,7 @@ def cases(scene):
         c += [case(2, (60, 3), 6, levels=2, band=2), case(2, (60, 3), 6, levels=2, band=8),
               case(2, (240, 12), 3), case(1, (480, 24), 4), case(1, (960, 48), 4)]
     # What the bulk error estimate adds to the accurate preset.
-    c += [case(2, (60, 3), 6, levels=2, theta=t) for t in (1, 0.1, 0.01)]
+    c += [case(2, (60, 3), 6, levels=2, theta=t) for t in (1, 0.1)]
     return c
 
 
