@@ -99,12 +99,24 @@ int main(int argc, char **argv)
         x = R;
         solver.solve(x);
       });
+      // With UMFPACK's default two steps of iterative refinement: their time
+      // and how far the solution moves.
+      spatula::DirectSolver refined(2);
+      refined.factorize(K);
+      dealii::Vector<double> x2(u.size());
+      const double           t_refined = median_time(repeats, [&] {
+        x2 = R;
+        refined.solve(x2);
+      });
+      x2 -= x;
       std::cout << "dofs " << u.size() << "\n"
                 << "jacobian_bulk " << t_bulk << "\n"
                 << "jacobian_full " << t_jacobian << "\n"
                 << "residual " << t_residual << "\n"
                 << "factorisation " << t_factor << "\n"
-                << "back_substitution " << t_solve << "\n";
+                << "back_substitution " << t_solve << "\n"
+                << "back_substitution_refined " << t_refined << "\n"
+                << "refined_difference " << x2.linfty_norm() / x.linfty_norm() << "\n";
 
       const dealii::IndexSet all = dealii::complete_index_set(u.size());
       dealii::LinearAlgebra::distributed::Vector<double> b(all, MPI_COMM_WORLD),

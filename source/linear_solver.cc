@@ -11,6 +11,13 @@
 
 namespace spatula
 {
+  DirectSolver::DirectSolver(const unsigned int refinement_steps)
+    : control(UMFPACK_CONTROL)
+  {
+    umfpack_dl_defaults(control.data());
+    control[UMFPACK_IRSTEP] = refinement_steps;
+  }
+
   DirectSolver::~DirectSolver()
   {
     free_numeric();
@@ -105,7 +112,7 @@ namespace spatula
                                         x.data(),
                                         rhs.begin(),
                                         numeric,
-                                        nullptr,
+                                        control.data(),
                                         nullptr);
     if (status != UMFPACK_OK && status != UMFPACK_WARNING_singular_matrix)
       throw std::runtime_error("UMFPACK solve failed with status " + std::to_string(status));

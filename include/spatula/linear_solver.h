@@ -13,12 +13,15 @@ namespace spatula
    * the symbolic analysis (fill-reducing ordering) is done once per sparsity
    * pattern and only the numeric factorisation is repeated per Jacobian.
    * Then one back-substitution per right-hand side (Newton corrections, the
-   * predictor, inverse iteration).
+   * predictor, inverse iteration), without UMFPACK's iterative refinement
+   * by default: it made a back-substitution 4 to 10 times slower and moved
+   * the solution by 1e-13 of its size (doc/performance.md); Newton corrects
+   * far larger errors itself.
    */
   class DirectSolver
   {
   public:
-    DirectSolver() = default;
+    explicit DirectSolver(const unsigned int refinement_steps = 0);
     ~DirectSolver();
     DirectSolver(const DirectSolver &)            = delete;
     DirectSolver &operator=(const DirectSolver &) = delete;
@@ -50,6 +53,7 @@ namespace spatula
 
     void *symbolic = nullptr;
     void *numeric  = nullptr;
+    std::vector<double> control;
     mutable std::vector<double> x;
   };
 } // namespace spatula
