@@ -353,8 +353,9 @@ namespace spatula
                         "sliding threshold is blended to zero by a cubic, so that "
                         "it has no kink at d_cut. 0 is Model EA as published. "
                         "With s_cut = 0 the kink lies at d_eq, where the attached "
-                        "pad rests, and Newton can stall on it; 0.01 passes "
-                        "(doc/verification.md).");
+                        "pad rests, and Newton can stall on it; 0.01 gets past "
+                        "the stall at 54 nm on 60 x 3 cells, but the run still "
+                        "fails later (doc/verification.md).");
       prm.leave_subsection();
     }
 

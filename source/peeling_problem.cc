@@ -1,5 +1,6 @@
 #include <deal.II/base/utilities.h>
 
+#include <deal.II/numerics/cell_data_transfer.h>
 #include <deal.II/numerics/solution_transfer.h>
 
 #include <spatula/checkpoint.h>
@@ -112,7 +113,8 @@ namespace spatula
   }
 
   template <int dim>
-  void PeelingProblem<dim>::execute_mesh_change(const std::vector<Vector<double> *> &carried)
+  void PeelingProblem<dim>::execute_mesh_change(const std::vector<Vector<double> *> &carried,
+                                                std::vector<double> *cell_data)
   {
     std::vector<Vector<double>> in;
     for (const auto *v : carried)
@@ -120,10 +122,25 @@ namespace spatula
     SolutionTransfer<dim> transfer(disc.dof_handler);
     if (!in.empty())
       transfer.prepare_for_coarsening_and_refinement(in);
+    // Per-cell values go to the children, and a coarsened cell keeps the
+    // largest of its children's.
+    CellDataTransfer<dim, dim, Vector<double>> cells(
+      disc.triangulation,
+      &AdaptationStrategies::Refinement::preserve<dim, dim, double>,
+      &AdaptationStrategies::Coarsening::max<dim, dim, double>);
+    if (cell_data)
+      cells.prepare_for_coarsening_and_refinement();
     // The matrix must let go of the pattern before it is rebuilt.
     jacobian.clear();
     disc.triangulation.execute_coarsening_and_refinement();
     disc.setup_dofs();
+    if (cell_data)
+      {
+        const Vector<double> old(cell_data->begin(), cell_data->end());
+        Vector<double>       out(disc.triangulation.n_active_cells());
+        cells.unpack(old, out);
+        cell_data->assign(out.begin(), out.end());
+      }
     if (in.empty())
       return;
     std::vector<Vector<double>> out(in.size(), Vector<double>(disc.dof_handler.n_dofs()));
@@ -149,11 +166,14 @@ namespace spatula
     std::sort(zone.begin(), zone.end());
     if (zone.empty())
       return false;
+    // The estimate is made once, on the converged state; a solution only
+    // carried to a finer mesh would not show its finer error.
     std::vector<double> bulk;
-    {
-      TimerOutput::Scope t(timer, "error estimate");
-      bulk = refinement->bulk_levels(disc.dof_handler, u);
-    }
+    if (prm.mesh.bulk_refinement_threshold > 0.)
+      {
+        TimerOutput::Scope t(timer, "error estimate");
+        bulk = refinement->bulk_levels(disc.dof_handler, u);
+      }
     if (!refinement->needs_change(disc.triangulation, zone, bulk) ||
         !refinement->flag(disc.triangulation, zone, bulk))
       return false;
@@ -181,9 +201,8 @@ namespace spatula
         std::vector<char> flags(refine.begin(), refine.end());
         flags.insert(flags.end(), coarsen.begin(), coarsen.end());
         mesh_changes.push_back(std::move(flags));
-        execute_mesh_change(all);
+        execute_mesh_change(all, bulk.empty() ? nullptr : &bulk);
         ++summary.n_mesh_changes;
-        bulk = refinement->bulk_levels(disc.dof_handler, u);
         if (!refinement->flag(disc.triangulation, zone, bulk))
           break;
       }

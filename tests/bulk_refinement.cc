@@ -1,10 +1,11 @@
 // The bulk error estimate of adaptive refinement (Mesh/Bulk refinement
-// threshold, doc/model.md "Adaptive refinement"): away from the front it
+// threshold, doc/model.md "Adaptive refinement"), with theta = 40, where it
+// refines the upper two of the three cells at the grip: away from the front it
 // refines where the Kelly estimate is largest and leaves the rest, never
-// beyond the level limit; a check at the same state changes nothing more;
-// and the force, read from the grip reactions, survives the refinement of
-// the cells at the grip; left out (theta = 0), it refines nothing away
-// from the front.
+// beyond the level limit; the force, read from the grip reactions, survives
+// the refinement of the cells at the grip; a check at the state solved again
+// on the new mesh changes nothing more; left out (theta = 0), it refines
+// nothing away from the front.
 
 #include <deal.II/base/quadrature_lib.h>
 
@@ -15,6 +16,7 @@
 #include "coarse_run.h"
 
 #include <algorithm>
+#include <set>
 #include <cmath>
 
 namespace
@@ -31,10 +33,9 @@ namespace
 
   struct Change
   {
-    PeelingProblem<2>  *problem;
     bool                changed = false;
-    /// Coarse cells (level 0, by index) out of the front's reach, with the
-    /// Kelly estimate before the change and whether they were refined.
+    /// The cells out of the front's reach, with their Kelly estimate before
+    /// the change and whether it refined them.
     std::vector<float>  eta;
     std::vector<bool>   refined;
     unsigned int        max_level = 0;
@@ -46,7 +47,8 @@ namespace
   {
     const auto &disc = problem.discretisation();
     const FrontRefinement<2> front(prm.mesh, AdhesionLaw(prm.adhesion.hamaker, prm.adhesion.d0));
-    const auto zone = front.cohesive_zone(disc.pad.X, problem.assembler().pad_positions(problem.solution()));
+    const auto zone =
+      front.cohesive_zone(disc.pad.X, problem.assembler().pad_positions(problem.solution()));
     dealii::Vector<float> eta(disc.triangulation.n_active_cells());
     dealii::KellyErrorEstimator<2>::estimate(disc.dof_handler,
                                              dealii::QGauss<1>(disc.fe.degree + 1),
@@ -56,21 +58,19 @@ namespace
     // Beyond the reach of the front's bands and lead (each 4 nm), with a
     // cell width to spare.
     const double reach = 2 * 4. + 2. + 200. / 60;
-    Change       c{&problem};
-    std::vector<unsigned int> far;
+    Change c;
+    std::vector<std::pair<dealii::CellId, float>> far;
     for (const auto &cell : disc.triangulation.active_cell_iterators())
       {
         const double x = cell->center()[0];
         if (x < zone.front() - reach || x > zone.back() + reach)
-          far.push_back(cell->index());
+          far.emplace_back(cell->id(), eta[cell->active_cell_index()]);
       }
-    const std::vector<float> eta_before(eta.begin(), eta.end());
     c.changed = problem.follow_front(problem.solution());
-    for (const unsigned int i : far)
+    for (const auto &[id, e] : far)
       {
-        const dealii::Triangulation<2>::cell_iterator cell(&disc.triangulation, 0, i);
-        c.eta.push_back(eta_before[i]);
-        c.refined.push_back(cell->has_children());
+        c.eta.push_back(e);
+        c.refined.push_back(disc.triangulation.create_cell_iterator(id)->has_children());
       }
     for (const auto &cell : disc.triangulation.active_cell_iterators())
       c.max_level = std::max<unsigned int>(c.max_level, cell->level());
@@ -81,7 +81,7 @@ namespace
 int main()
 {
   {
-    const AllParameters prm = testing::scene("output-bulk", scene_with("1"));
+    const AllParameters prm = testing::scene("output-bulk", scene_with("40"));
     PeelingProblem<2>   problem(prm);
     const RunSummary    run    = problem.run();
     const StepRecord    before = problem.observe();
@@ -105,19 +105,31 @@ int main()
                    testing::values(run.status, c.changed, n_refined, c.eta.size(), passed_over,
                                    c.max_level));
 
-    const unsigned n_dofs = problem.discretisation().dof_handler.n_dofs();
-    testing::check(!problem.follow_front(problem.solution()) &&
-                     problem.discretisation().dof_handler.n_dofs() == n_dofs,
-                   "a second check at the same state leaves the mesh as it is",
-                   testing::values(n_dofs));
-
+    // The force check below only means something if a hanging node hangs
+    // on a grip dof.
+    const auto &disc = problem.discretisation();
+    const std::set<dealii::types::global_dof_index> grip(disc.grip_dofs.begin(),
+                                                          disc.grip_dofs.end());
+    unsigned int hanging_on_grip = 0;
+    for (const auto &line : disc.hanging_node_constraints.get_lines())
+      for (const auto &[master, weight] : line.entries)
+        hanging_on_grip += grip.count(master) > 0 && weight != 0.;
     const bool       again = problem.solve_again();
     const StepRecord after = problem.observe();
-    testing::check(again && std::abs(after.F_res - before.F_res) < 5e-3 * before.F_res &&
+    testing::check(hanging_on_grip > 0 && again &&
+                     std::abs(after.F_res - before.F_res) < 5e-3 * before.F_res &&
                      std::abs(after.alpha - before.alpha) < 0.1,
-                   "solved again on the new mesh, the force from the grip reactions is the "
-                   "same to 0.5 % and its angle to 0.1 degrees",
-                   testing::values(again, before.F_res, after.F_res, before.alpha, after.alpha));
+                   "solved again on the new mesh, with hanging nodes on grip dofs, the force "
+                   "from the grip reactions is the same to 0.5 % and its angle to 0.1 degrees",
+                   testing::values(hanging_on_grip, again, before.F_res, after.F_res,
+                                   before.alpha, after.alpha));
+
+    // Estimated afresh on the re-solved state, the mesh must not change back.
+    const unsigned n_dofs = disc.dof_handler.n_dofs();
+    testing::check(!problem.follow_front(problem.solution()) &&
+                     disc.dof_handler.n_dofs() == n_dofs,
+                   "a check at the state solved again on the new mesh leaves the mesh as it is",
+                   testing::values(n_dofs, disc.dof_handler.n_dofs()));
   }
   {
     const AllParameters prm = testing::scene("output-front-only", scene_with("0"));

@@ -147,8 +147,10 @@ namespace spatula
 
     /// Constraints, matrix and vectors for the current dofs.
     void setup_system();
-    /// One round of the flagged mesh change, carrying the vectors over.
-    void execute_mesh_change(const std::vector<dealii::Vector<double> *> &carried);
+    /// One round of the flagged mesh change, carrying the vectors over, and
+    /// the per-cell values (by active cell index) if given.
+    void execute_mesh_change(const std::vector<dealii::Vector<double> *> &carried,
+                             std::vector<double> *cell_data = nullptr);
 
     /// Write (or, loading, restore) everything a resumed run needs.
     void transfer(Checkpoint &c, Stepping &s);

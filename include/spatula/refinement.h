@@ -34,11 +34,14 @@ namespace spatula
    * With Bulk refinement threshold theta > 0, the Kelly estimate of the
    * displacement refines the rest of the strip as well: its per-cell error
    * eta, scaled to the coarse mesh as h^(p+1), is compared with that of the
-   * worst cell refined to the top level, and a cell gets the lowest level
-   * at which it is at most theta times that. A cell the estimate finds too
-   * coarse changes the mesh, which then makes it half a level finer than
-   * needed (as the front gets half a band of lead), so that the estimate,
-   * which varies a little with the mesh, does not change it back.
+   * worst cell refined to the top level (the worst cell anywhere while
+   * none is), and a cell gets the lowest level at which it is at most theta
+   * times that. The estimate is made once per check, on the converged
+   * state, and its levels are carried through the rounds of a change. A cell
+   * it finds too coarse changes the mesh, which then makes it half a level
+   * finer than needed (as the front gets half a band of lead), so that the
+   * estimate, which varies a little with the mesh, does not change it back.
+   * Like the front's, it acts only while there is a cohesive zone.
    */
   template <int dim>
   class FrontRefinement
@@ -70,7 +73,7 @@ namespace spatula
     /// The (fractional) levels the bulk estimate asks for by active cell
     /// index, or an empty vector when it is left out.
     std::vector<double> bulk_levels(const dealii::DoFHandler<dim, dim> &dof_handler,
-                                          const dealii::Vector<double>       &u) const;
+                                    const dealii::Vector<double>       &u) const;
 
     /**
      * Flag the active cells for one round of refinement and coarsening
