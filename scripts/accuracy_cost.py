@@ -316,9 +316,8 @@ def bulk_estimate(runs):
              "`Mesh/Bulk refinement threshold` θ on the accurate preset (p = 2, 60 × 3, "
              "2 levels), Type I at 30°. The estimate is largest at the corners of the grip "
              "(a clamped edge) and in the pad layer near the front, so that is where it "
-             "refines besides the front. These runs shared the two cores with two or three "
-             "others, so their times are not comparable to the table's; the Newton "
-             "iterations are.", "",
+             "refines besides the front (and, at θ = 0.1, much of the free strip). The two "
+             "runs with it ran side by side, as the table's did.", "",
              "| θ | α\* (°) | error α\* (°) | dofs | changes | steps | Newton | time (s) |",
              "|---|---|---|---|---|---|---|---|"]
     for r in [base] + with_k:
