@@ -101,12 +101,10 @@ int main(int argc, char **argv)
       });
       // With UMFPACK's default two steps of iterative refinement: their time
       // and how far the solution moves.
-      spatula::DirectSolver refined(2);
-      refined.factorize(K);
       dealii::Vector<double> x2(u.size());
       const double           t_refined = median_time(repeats, [&] {
         x2 = R;
-        refined.solve(x2);
+        solver.solve(x2, true);
       });
       x2 -= x;
       std::cout << "dofs " << u.size() << "\n"

@@ -11,11 +11,10 @@
 
 namespace spatula
 {
-  DirectSolver::DirectSolver(const unsigned int refinement_steps)
+  DirectSolver::DirectSolver()
     : control(UMFPACK_CONTROL)
   {
     umfpack_dl_defaults(control.data());
-    control[UMFPACK_IRSTEP] = refinement_steps;
   }
 
   DirectSolver::~DirectSolver()
@@ -101,11 +100,12 @@ namespace spatula
                                std::to_string(status));
   }
 
-  void DirectSolver::solve(dealii::Vector<double> &rhs, const bool transpose) const
+  void DirectSolver::solve(dealii::Vector<double> &rhs, const bool refine) const
   {
     x.resize(rhs.size());
+    control[UMFPACK_IRSTEP] = refine ? 2 : 0;
     // The arrays hold K^T in CSC form, so K x = b is UMFPACK's A^T x = b.
-    const int status = umfpack_dl_solve(transpose ? UMFPACK_A : UMFPACK_At,
+    const int status = umfpack_dl_solve(UMFPACK_At,
                                         Ap.data(),
                                         Ai.data(),
                                         Ax.data(),

@@ -784,10 +784,10 @@ namespace spatula
           TimerOutput::Scope t(timer, "back-substitution");
           a = R;
           a *= -1.;
-          direct_solver.solve(a);
+          direct_solver.solve(a, true);
           constraints.distribute(a);
           w = load_term;
-          direct_solver.solve(w);
+          direct_solver.solve(w, true);
           constraints.distribute(w);
           w += g_rate;
           const double dl = -(f * ds * ds + 2. * (du * a)) / (2. * (du * w));

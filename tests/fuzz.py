@@ -80,9 +80,15 @@ def mutate(lines, rng):
     lines = list(lines)
     kind = rng.choice(["value", "value", "value", "value", "scale", "delete", "double",
                        "cut", "misspell", "end", "truncate", "garbage"])
-    setting = [i for i, l in enumerate(lines) if re.match(r"\s*set\s", l)]
-    i = rng.choice(setting)
-    m = re.match(r"(\s*set\s+)(.*?\S)(\s*=\s*)(.*)$", lines[i])
+    # Entries an earlier mutation of the same case left whole (a cut can
+    # leave "set Height" without its value).
+    entry = r"(\s*set\s+)(.*?\S)(\s*=\s*)(.*)$"
+    setting = [i for i, l in enumerate(lines) if re.match(entry, l)]
+    if not setting:
+        kind = "garbage"
+    else:
+        i = rng.choice(setting)
+        m = re.match(entry, lines[i])
     if kind == "value":
         lines[i] = m.group(1) + m.group(2) + m.group(3) + rng.choice(REPLACEMENTS)
     elif kind == "scale":

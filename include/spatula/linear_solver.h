@@ -14,14 +14,15 @@ namespace spatula
    * pattern and only the numeric factorisation is repeated per Jacobian.
    * Then one back-substitution per right-hand side (Newton corrections, the
    * predictor, inverse iteration), without UMFPACK's iterative refinement
-   * by default: it made a back-substitution 4 to 10 times slower and moved
-   * the solution by 1e-13 of its size (doc/performance.md); Newton corrects
-   * far larger errors itself.
+   * unless asked for: it made a back-substitution 4 to 10 times slower and
+   * moved the solution by 1e-13 of its size (doc/performance.md); Newton
+   * corrects far larger errors itself. The bordered solves of path
+   * following at the fold, where K is nearly singular, do need it.
    */
   class DirectSolver
   {
   public:
-    explicit DirectSolver(const unsigned int refinement_steps = 0);
+    DirectSolver();
     ~DirectSolver();
     DirectSolver(const DirectSolver &)            = delete;
     DirectSolver &operator=(const DirectSolver &) = delete;
@@ -32,8 +33,9 @@ namespace spatula
     /// (a mesh change) and may have the same size.
     void reset();
 
-    /// rhs <- K^{-1} rhs (or K^{-T} rhs).
-    void solve(dealii::Vector<double> &rhs, const bool transpose = false) const;
+    /// rhs <- K^{-1} rhs, with UMFPACK's two steps of iterative refinement
+    /// if `refine`.
+    void solve(dealii::Vector<double> &rhs, const bool refine = false) const;
 
   private:
     void analyse(const dealii::SparseMatrix<double> &K);
@@ -53,7 +55,7 @@ namespace spatula
 
     void *symbolic = nullptr;
     void *numeric  = nullptr;
-    std::vector<double> control;
+    mutable std::vector<double> control;
     mutable std::vector<double> x;
   };
 } // namespace spatula
