@@ -124,21 +124,24 @@ namespace spatula
       transfer.prepare_for_coarsening_and_refinement(in);
     // Per-cell values go to the children, and a coarsened cell keeps the
     // largest of its children's.
-    CellDataTransfer<dim, dim, Vector<double>> cells(
-      disc.triangulation,
-      &AdaptationStrategies::Refinement::preserve<dim, dim, double>,
-      &AdaptationStrategies::Coarsening::max<dim, dim, double>);
+    std::unique_ptr<CellDataTransfer<dim, dim, Vector<double>>> cells;
     if (cell_data)
-      cells.prepare_for_coarsening_and_refinement();
+      {
+        cells = std::make_unique<CellDataTransfer<dim, dim, Vector<double>>>(
+          disc.triangulation,
+          &AdaptationStrategies::Refinement::preserve<dim, dim, double>,
+          &AdaptationStrategies::Coarsening::max<dim, dim, double>);
+        cells->prepare_for_coarsening_and_refinement();
+      }
     // The matrix must let go of the pattern before it is rebuilt.
     jacobian.clear();
     disc.triangulation.execute_coarsening_and_refinement();
     disc.setup_dofs();
-    if (cell_data)
+    if (cells)
       {
         const Vector<double> old(cell_data->begin(), cell_data->end());
         Vector<double>       out(disc.triangulation.n_active_cells());
-        cells.unpack(old, out);
+        cells->unpack(old, out);
         cell_data->assign(out.begin(), out.end());
       }
     if (in.empty())
@@ -223,20 +226,23 @@ namespace spatula
     }
     // If the grip cells changed, all reactions come from the carried state,
     // not a mix of old and new nodes.
-    std::vector<double> kept(disc.grip_dofs.size());
-    bool                all_kept = true;
+    std::vector<double> kept;
     for (unsigned int k = 0; k < disc.grip_dofs.size(); ++k)
       {
         const auto it = reaction.find({disc.grip_dof_support[k][0],
                                        disc.grip_dof_support[k][dim - 1],
                                        disc.grip_dof_component[k]});
-        all_kept = all_kept && it != reaction.end();
-        kept[k]  = it != reaction.end() ? it->second : residual_raw(disc.grip_dofs[k]);
+        if (it == reaction.end())
+          break;
+        kept.push_back(it->second);
       }
-    if (!all_kept)
-      for (unsigned int k = 0; k < kept.size(); ++k)
-        kept[k] = residual_raw(disc.grip_dofs[k]);
-    grip_reaction = kept;
+    if (kept.size() != disc.grip_dofs.size())
+      {
+        kept.clear();
+        for (const auto i : disc.grip_dofs)
+          kept.push_back(residual_raw(i));
+      }
+    grip_reaction = std::move(kept);
     const double before   = current_stored_energy;
     current_stored_energy = stored_energy(u);
     converged_Pi_a        = adhesion_energy(assembly.pad_positions(u));

@@ -4,6 +4,7 @@
 #include <spatula/adhesion_law.h>
 
 #include <cmath>
+#include <utility>
 
 namespace spatula
 {
@@ -59,11 +60,7 @@ namespace spatula
     {
       if (d >= d_cut)
         return 0.;
-      const double t = coefficient * (adhesion.traction(d) - traction_at_cut);
-      if (d <= d_cut - smoothing)
-        return t;
-      const double x = (d - d_cut + smoothing) / smoothing;
-      return t * (1. - x * x * (3. - 2. * x));
+      return coefficient * (adhesion.traction(d) - traction_at_cut) * blend(d).first;
     }
 
     /// dT_sl / dd.
@@ -71,12 +68,8 @@ namespace spatula
     {
       if (d >= d_cut)
         return 0.;
-      const double dt = coefficient * adhesion.stiffness(d);
-      if (d <= d_cut - smoothing)
-        return dt;
-      const double t = coefficient * (adhesion.traction(d) - traction_at_cut);
-      const double x = (d - d_cut + smoothing) / smoothing;
-      return dt * (1. - x * x * (3. - 2. * x)) - t * 6. * x * (1. - x) / smoothing;
+      const auto [w, dw] = blend(d);
+      return coefficient * (adhesion.stiffness(d) * w + (adhesion.traction(d) - traction_at_cut) * dw);
     }
 
     /**
@@ -136,6 +129,18 @@ namespace spatula
         }
     }
 
+  private:
+    /// The smoothing factor w and dw/dd at d < d_cut (1 and 0 below the
+    /// smoothing width).
+    std::pair<double, double> blend(const double d) const
+    {
+      if (d <= d_cut - smoothing)
+        return {1., 0.};
+      const double x = (d - d_cut + smoothing) / smoothing;
+      return {1. - x * x * (3. - 2. * x), -6. * x * (1. - x) / smoothing};
+    }
+
+  public:
     const AdhesionLaw adhesion;
     const double      coefficient;
     const double      penalty;
