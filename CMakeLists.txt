@@ -20,6 +20,14 @@ list(REMOVE_ITEM spatula_sources ${CMAKE_SOURCE_DIR}/source/main.cc)
 add_library(spatula_core SHARED ${spatula_sources})
 target_include_directories(spatula_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
 deal_ii_setup_target(spatula_core)
+# The direct solvers other than UMFPACK (which deal.II links): KLU from
+# SuiteSparse and MUMPS (its MPI build), both Debian packages deal.II needs.
+find_path(KLU_INCLUDE_DIR klu.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(KLU_LIBRARY klu REQUIRED)
+find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED)
+find_library(MUMPS_LIBRARY dmumps REQUIRED)
+target_include_directories(spatula_core PRIVATE ${KLU_INCLUDE_DIR} ${MUMPS_INCLUDE_DIR})
+target_link_libraries(spatula_core ${KLU_LIBRARY} ${MUMPS_LIBRARY})
 
 add_executable(spatula ${CMAKE_SOURCE_DIR}/source/main.cc)
 target_link_libraries(spatula spatula_core)

@@ -1,23 +1,16 @@
 // The floor of a Newton iteration with a direct solver, for a scene: run the
 // scene for a few steps (Loading/Maximum displacement, set by the caller), then
 // time at the state reached, each repeated, one bulk-only Jacobian, one
-// Jacobian with the pad effects, one residual, one UMFPACK numeric
-// factorisation and one back-substitution of that Jacobian. Prints one
-// "name seconds" line each (median of the repeats). Then the same for the
-// Trilinos Amesos KLU solver that deal.II wraps: the copy of
-// the matrix into Epetra, one factorisation (symbolic and numeric: the
-// wrapper redoes both each time) and one solve, and the largest difference
-// of their solution from UMFPACK's relative to its largest entry.
+// Jacobian with the pad effects and one residual; then for each direct solver
+// (UMFPACK, KLU, MUMPS) one numeric factorisation of that Jacobian and one
+// back-substitution, without and with iterative refinement, and how far its
+// solution lies from UMFPACK's relative to the largest entry. Prints one
+// "name value" line each (seconds: medians of the repeats); "factorisation"
+// and "back_substitution" are those of the scene's Solver/Direct solver.
 //
 //   spatula-floor [--set "Subsection/Entry=value"]... [--threads N] [--repeat K] SCENE.prm
 
-#include <deal.II/base/mpi.h>
 #include <deal.II/base/multithread_info.h>
-
-#include <deal.II/lac/la_parallel_vector.h>
-#include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/trilinos_solver.h>
-#include <deal.II/lac/trilinos_sparse_matrix.h>
 
 #include <spatula/assembly.h>
 #include <spatula/linear_solver.h>
@@ -50,8 +43,6 @@ namespace
 
 int main(int argc, char **argv)
 {
-  // Epetra needs MPI, even on one process.
-  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   std::vector<std::string> overrides;
   std::string              scene;
   unsigned int             repeats = 9;
@@ -84,7 +75,6 @@ int main(int argc, char **argv)
       const spatula::Assembler<2>  &full = problem.assembler();
       dealii::SparseMatrix<double>  K(disc.sparsity_pattern);
       dealii::Vector<double>        R(u.size()), x(u.size());
-      spatula::DirectSolver         solver;
       const auto &constraints = problem.newton_constraints();
 
       const double t_bulk =
@@ -92,55 +82,50 @@ int main(int argc, char **argv)
       const double t_jacobian =
         median_time(repeats, [&] { full.jacobian(u, constraints, K); });
       const double t_residual = median_time(repeats, [&] { full.residual(u, R); });
-      solver.factorize(K); // the symbolic analysis, done once per pattern
-      const double t_factor = median_time(repeats, [&] { solver.factorize(K); });
       constraints.condense(R);
-      const double t_solve = median_time(repeats, [&] {
-        x = R;
-        solver.solve(x);
-      });
-      // With UMFPACK's default two steps of iterative refinement: their time
-      // and how far the solution moves.
-      dealii::Vector<double> x2(u.size());
-      const double           t_refined = median_time(repeats, [&] {
-        x2 = R;
-        solver.solve(x2, true);
-      });
-      x2 -= x;
       std::cout << "dofs " << u.size() << "\n"
                 << "jacobian_bulk " << t_bulk << "\n"
                 << "jacobian_full " << t_jacobian << "\n"
-                << "residual " << t_residual << "\n"
-                << "factorisation " << t_factor << "\n"
-                << "back_substitution " << t_solve << "\n"
-                << "back_substitution_refined " << t_refined << "\n"
-                << "refined_difference " << x2.linfty_norm() / x.linfty_norm() << "\n";
+                << "residual " << t_residual << "\n";
 
-      const dealii::IndexSet all = dealii::complete_index_set(u.size());
-      dealii::LinearAlgebra::distributed::Vector<double> b(all, MPI_COMM_WORLD),
-        y(all, MPI_COMM_WORLD);
-      for (unsigned int i = 0; i < u.size(); ++i)
-        b(i) = R(i);
-      // Amesos_Mumps is left out: in Debian's Trilinos 13.2 it crashes in its
-      // destructor (Amesos_Mumps::Destroy) once it has factorised.
-      for (const std::string name : {"Amesos_Klu"})
+      // Each direct solver on the same matrix: one numeric factorisation
+      // (the analysis is done once per pattern, before the timing), one
+      // back-substitution, one with two steps of iterative refinement, and
+      // how far their solutions lie from UMFPACK's. The scene's own solver
+      // is the floor.
+      using Kind = spatula::Parameters::DirectSolverKind;
+      dealii::Vector<double> reference;
+      for (const auto &[kind, key] : {std::pair{Kind::umfpack, "umfpack"},
+                                      std::pair{Kind::klu, "klu"},
+                                      std::pair{Kind::mumps, "mumps"}})
         {
-          dealii::TrilinosWrappers::SparseMatrix Kt;
-          const double t_copy = median_time(repeats, [&] { Kt.reinit(K); });
-          dealii::SolverControl                  control;
-          dealii::TrilinosWrappers::SolverDirect solver(
-            control, dealii::TrilinosWrappers::SolverDirect::AdditionalData(false, name));
-          const double t_init  = median_time(repeats, [&] { solver.initialize(Kt); });
-          const double t_apply = median_time(repeats, [&] { solver.solve(y, b); });
-          double       difference = 0.;
-          for (unsigned int i = 0; i < u.size(); ++i)
-            difference = std::max(difference, std::abs(y(i) - x(i)));
-          std::string key = name.substr(7);
-          std::transform(key.begin(), key.end(), key.begin(), ::tolower);
-          std::cout << key << "_copy " << t_copy << "\n"
-                    << key << "_factorisation " << t_init << "\n"
-                    << key << "_solve " << t_apply << "\n"
-                    << key << "_difference " << difference / x.linfty_norm() << "\n";
+          const auto solver = spatula::DirectSolver::create(kind, u.size());
+          solver->factorize(K);
+          const double t_factor = median_time(repeats, [&] { solver->factorize(K); });
+          const double t_solve  = median_time(repeats, [&] {
+            x = R;
+            solver->solve(x);
+          });
+          dealii::Vector<double> refined(u.size());
+          const double           t_refined = median_time(repeats, [&] {
+            refined = R;
+            solver->solve(refined, true);
+          });
+          refined -= x;
+          if (reference.size() == 0)
+            reference = x;
+          dealii::Vector<double> difference = x;
+          difference -= reference;
+          std::cout << key << "_factorisation " << t_factor << "\n"
+                    << key << "_solve " << t_solve << "\n"
+                    << key << "_solve_refined " << t_refined << "\n"
+                    << key << "_refinement_change " << refined.linfty_norm() / x.linfty_norm()
+                    << "\n"
+                    << key << "_difference " << difference.linfty_norm() / reference.linfty_norm()
+                    << "\n";
+          if (kind == spatula::DirectSolver::chosen(prm.solver.direct_solver, u.size()))
+            std::cout << "factorisation " << t_factor << "\n"
+                      << "back_substitution " << t_solve << "\n";
         }
     }
   catch (const std::exception &e)

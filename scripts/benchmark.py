@@ -11,11 +11,12 @@ the program's TimerOutput. Then build/spatula-floor times, on the same mesh a
 few steps into the same scene, one Jacobian of the bulk alone and with the
 pad effects, one residual, one numeric factorisation and one
 back-substitution. The floor of a Newton iteration with a direct solver is
-one factorisation plus one back-substitution; the ratio printed is the wall
-time per Newton iteration over it; spatula-floor also times Trilinos'
-Amesos KLU on the same matrix. With --scaling it prints (and plots) these
-timings for the uniform meshes 120 x 6 to 960 x 48 of degree 2 instead. Not
-part of ctest: speed is measured, not asserted.
+one factorisation plus one back-substitution with the scene's direct solver
+(Solver/Direct solver, which --set can change); the ratio printed is the wall
+time per Newton iteration over it. With --scaling it prints (and plots) these
+timings, for each of the three direct solvers (UMFPACK, KLU, MUMPS), for the
+uniform meshes 120 x 6 to 960 x 48 of degree 2 instead. Not part of ctest:
+speed is measured, not asserted.
 """
 import argparse
 import json
@@ -27,6 +28,7 @@ import tempfile
 import time
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SOLVERS = ("umfpack", "klu", "mumps")
 SCENES = {
     "I-30": ("parameters/default.prm", []),
     "III-85": ("parameters/type3.prm", ["Loading/Shaft angle=85"]),
@@ -67,8 +69,11 @@ def floor_timings(scene, entries, threads):
 
 def scaling(threads, plot):
     rows = []
-    print(f"{'mesh':>8s} {'dofs':>8s} {'Jacobian':>10s} {'residual':>10s} {'UMFPACK f':>10s} "
-          f"{'UMFPACK s':>10s} {'KLU copy':>10s} {'KLU f':>10s} {'KLU s':>10s}   (ms)")
+    keys = ["jacobian_full", "residual"] + [f"{solver}_{part}" for solver in SOLVERS
+                                            for part in ("factorisation", "solve")]
+    print(f"{'mesh':>8s} {'dofs':>8s} {'Jacobian':>10s} {'residual':>10s} " +
+          " ".join(f"{solver.upper() + ' ' + part:>10s}" for solver in SOLVERS
+                   for part in ("f", "s")) + "   (ms)")
     with tempfile.TemporaryDirectory() as work:
         for n in (120, 240, 480, 960):
             f = floor_timings("parameters/default.prm",
@@ -77,9 +82,7 @@ def scaling(threads, plot):
                               threads)
             rows.append((n, f))
             print(f"{n:>4d}x{n // 20:<3d} {int(f['dofs']):8d} " + " ".join(
-                f"{1e3 * f[k]:10.2f}" for k in ("jacobian_full", "residual", "factorisation",
-                                                "back_substitution", "klu_copy",
-                                                "klu_factorisation", "klu_solve")), flush=True)
+                f"{1e3 * f[k]:10.2f}" for k in keys), flush=True)
     if plot:
         plot_scaling(rows, plot)
 
@@ -91,13 +94,12 @@ def plot_scaling(rows, plot):
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
     dofs = [f["dofs"] for _, f in rows]
-    for key, label in (("jacobian_full", "Jacobian assembly"),
-                       ("factorisation", "UMFPACK factorisation"),
-                       ("back_substitution", "UMFPACK back-substitution"),
-                       ("klu_factorisation", "KLU factorisation (+ symbolic)")):
-        ax.loglog(dofs, [f[key] for _, f in rows], "o-", label=label)
-    ax.loglog(dofs, [f["factorisation"] + f["back_substitution"] for _, f in rows], "k--",
-              label="floor of a Newton iteration")
+    ax.loglog(dofs, [f["jacobian_full"] for _, f in rows], "o-", label="Jacobian assembly")
+    for solver in SOLVERS:
+        line, = ax.loglog(dofs, [f[f"{solver}_factorisation"] for _, f in rows], "o-",
+                          label=f"{solver.upper()} factorisation")
+        ax.loglog(dofs, [f[f"{solver}_solve"] for _, f in rows], "s:", color=line.get_color(),
+                  label=f"{solver.upper()} back-substitution")
     ax.set_xlabel("dofs (degree 2, 120 x 6 to 960 x 48 cells)")
     ax.set_ylabel("seconds")
     ax.grid(alpha=0.3, which="both")

@@ -5,11 +5,12 @@
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 
-# OpenBLAS: Debian's reference BLAS makes UMFPACK about 1.5 x slower on the
-# reference mesh (doc/verification.md); installed, it takes over through the
-# alternatives system.
-packages=(cmake make g++ libdeal.ii-dev libopenblas0-pthread numdiff perl python3-numpy
-          python3-matplotlib)
+# OpenBLAS: Debian's reference BLAS makes the direct solvers about 1.5 x
+# slower on the reference mesh (doc/performance.md); installed, it takes over
+# through the alternatives system. KLU (SuiteSparse) and MUMPS come with
+# deal.II's own dependencies and are named for the direct solver's sake.
+packages=(cmake make g++ libdeal.ii-dev libsuitesparse-dev libmumps-dev libopenblas0-pthread
+          numdiff perl python3-numpy python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

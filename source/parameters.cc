@@ -663,6 +663,17 @@ namespace spatula
                         Selection("newton|linesearch"),
                         "KINSOL strategy: full Newton, or Newton with a "
                         "line search.");
+      prm.declare_entry("Direct solver",
+                        "auto",
+                        Selection("auto|MUMPS|UMFPACK|KLU"),
+                        "The sparse direct solver of each Newton iteration; "
+                        "all three give the same solutions to round-off. "
+                        "auto: KLU on meshes of fewer than 5000 unknowns, "
+                        "MUMPS (on one MPI rank of its own) on larger ones, "
+                        "which is what was measured fastest: at the default "
+                        "resolution MUMPS makes a run 1.4 x faster than "
+                        "UMFPACK, on the coarse meshes KLU does "
+                        "(doc/performance.md).");
       prm.declare_entry("Maximum Newton iterations",
                         "25",
                         Integer(1),
@@ -707,6 +718,11 @@ namespace spatula
       prm.enter_subsection("Solver");
       strategy = prm.get("Solution strategy") == "linesearch" ? Strategy::linesearch :
                                                                 Strategy::newton;
+      const std::string solver_name = prm.get("Direct solver");
+      direct_solver = solver_name == "KLU"     ? DirectSolverKind::klu :
+                      solver_name == "MUMPS"   ? DirectSolverKind::mumps :
+                      solver_name == "UMFPACK" ? DirectSolverKind::umfpack :
+                                                 DirectSolverKind::automatic;
       max_newton_iterations = prm.get_integer("Maximum Newton iterations");
       residual_tolerance    = prm.get_double("Residual tolerance");
       step_tolerance        = prm.get_double("Step tolerance");

@@ -103,7 +103,9 @@ namespace spatula
         constraints.add_line(i);
     constraints.close();
     jacobian.reinit(disc.sparsity_pattern);
-    direct_solver.reset();
+    // A new solver for a new mesh: its analysis belongs to the old pattern,
+    // and the number of unknowns may call for another one.
+    direct_solver = DirectSolver::create(prm.solver.direct_solver, disc.dof_handler.n_dofs());
 
     const unsigned int n = disc.dof_handler.n_dofs();
     g_rate.reinit(n);
@@ -298,7 +300,7 @@ namespace spatula
       assembly.jacobian(at, constraints, jacobian, &g_rate, &load_term);
     }
     TimerOutput::Scope t(timer, "factorisation");
-    direct_solver.factorize(jacobian);
+    direct_solver->factorize(jacobian);
   }
 
   template <int dim>
@@ -306,7 +308,7 @@ namespace spatula
   {
     TimerOutput::Scope t(timer, "back-substitution");
     velocity = load_term;
-    direct_solver.solve(velocity);
+    direct_solver->solve(velocity);
     constraints.distribute(velocity);
     velocity += g_rate;
     disc.hanging_node_constraints.distribute(velocity);
@@ -328,7 +330,7 @@ namespace spatula
     for (unsigned int k = 0; k < 100; ++k)
       {
         y = x;
-        direct_solver.solve(y);
+        direct_solver->solve(y);
         for (unsigned int i = 0; i < y.size(); ++i)
           if (constraints.is_constrained(i))
             y(i) = 0.;
@@ -417,12 +419,12 @@ namespace spatula
               jacobian.diag_element(i) += viscosity * viscous_diagonal(i);
       }
       TimerOutput::Scope t(timer, "factorisation");
-      direct_solver.factorize(jacobian);
+      direct_solver->factorize(jacobian);
       return ok;
     };
     system.solve_jacobian = [&](Vector<double> &rhs) {
       TimerOutput::Scope t(timer, "back-substitution");
-      direct_solver.solve(rhs);
+      direct_solver->solve(rhs);
       constraints.distribute(rhs);
     };
 
@@ -790,10 +792,10 @@ namespace spatula
           TimerOutput::Scope t(timer, "back-substitution");
           a = R;
           a *= -1.;
-          direct_solver.solve(a, true);
+          direct_solver->solve(a, true);
           constraints.distribute(a);
           w = load_term;
-          direct_solver.solve(w, true);
+          direct_solver->solve(w, true);
           constraints.distribute(w);
           w += g_rate;
           const double dl = -(f * ds * ds + 2. * (du * a)) / (2. * (du * w));
@@ -1182,6 +1184,17 @@ namespace spatula
             if (debug)
               std::cerr << "  instability after " << level.parameter()
                         << ", eigenvalue ratio " << jump.eigenvalue_ratio << std::endl;
+            // A nearly singular tangent is a limit point, which may be d:
+            // bracket it with the smallest steps first and run the dear
+            // continuation only once, from there. (Run first at the jump
+            // size, it took as many pseudo steps as the second run, only to
+            // learn that d had to be bracketed.)
+            if (!attempt.newton.converged && !st.bracketing_snap && jump.limit_point())
+              {
+                st.bracketing_snap = true;
+                control.cut();
+                continue;
+              }
             const Snapshot   before         = snapshot();
             const StepRecord at_instability = records.back();
             const Level      from           = level;

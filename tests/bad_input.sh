@@ -85,6 +85,7 @@ expect "friction without adhesion" "'Friction/Enabled' = true needs 'Adhesion/En
 scene empty.prm ""
 expect "--set unknown entry" "no entry 'Geometry/Heigth'" -- --set "Geometry/Heigth=1" empty.prm
 expect "--set bad value" "'Friction/s_cut'.*allowed: a value in \[0, 1\]" -- --set "Friction/s_cut=2" empty.prm
+expect "unknown direct solver" "'Solver/Direct solver' has the value 'PARDISO'; allowed: one of auto, MUMPS, UMFPACK, KLU" -- --set "Solver/Direct solver=PARDISO" empty.prm
 expect "--set without =" "expected \"Subsection/Entry=value\"" -- --set "Geometry/Height" empty.prm
 expect "no scene" "no scene file given" --
 expect "adaptivity without adhesion" "'Mesh/Adaptive refinement' = true needs 'Adhesion/Enabled' = true" -- --set "Mesh/Adaptive refinement=true" --set "Friction/Enabled=false" --set "Adhesion/Enabled=false" empty.prm

@@ -4,59 +4,63 @@
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 
+#include <spatula/parameters.h>
+
+#include <memory>
 #include <vector>
 
 namespace spatula
 {
   /**
-   * The sparse direct solver behind Newton: UMFPACK, called directly so that
+   * The sparse direct solver behind Newton, chosen by `Solver/Direct solver`.
+   * Each is called through its own C interface rather than a wrapper, so that
    * the symbolic analysis (fill-reducing ordering) is done once per sparsity
-   * pattern and only the numeric factorisation is repeated per Jacobian.
-   * Then one back-substitution per right-hand side (Newton corrections, the
-   * predictor, inverse iteration), without UMFPACK's iterative refinement
-   * unless asked for: it made a back-substitution 4 to 10 times slower and
-   * moved the solution by 1e-13 of its size (doc/performance.md); Newton
-   * corrects far larger errors itself. The bordered solves of path
-   * following at the fold, where K is nearly singular, do need it.
+   * pattern and only the numeric factorisation is repeated per Jacobian; then
+   * one back-substitution per right-hand side (Newton corrections, the
+   * predictor, inverse iteration). doc/performance.md compares them.
    */
   class DirectSolver
   {
   public:
-    DirectSolver();
-    ~DirectSolver();
-    DirectSolver(const DirectSolver &)            = delete;
-    DirectSolver &operator=(const DirectSolver &) = delete;
+    static std::unique_ptr<DirectSolver> create(Parameters::DirectSolverKind kind,
+                                                std::size_t                  n_dofs);
+
+    /// The solver `kind` stands for at n_dofs unknowns: `automatic` picks
+    /// what was measured fastest there.
+    static Parameters::DirectSolverKind chosen(Parameters::DirectSolverKind kind,
+                                               std::size_t                  n_dofs);
+
+    /// Below this many unknowns KLU factorises faster than MUMPS, above it
+    /// MUMPS (doc/performance.md).
+    static constexpr std::size_t automatic_threshold = 5000;
+
+    virtual ~DirectSolver() = default;
 
     void factorize(const dealii::SparseMatrix<double> &K);
 
-    /// Forget the symbolic analysis: the pattern has been rebuilt in place
-    /// (a mesh change) and may have the same size.
-    void reset();
+    /// rhs <- K^{-1} rhs. With `refine`, a solve improved by iterative
+    /// refinement where K is nearly singular (path following's bordered
+    /// solves at the fold need it); it is off otherwise, since Newton
+    /// corrects far larger errors itself (doc/performance.md).
+    virtual void solve(dealii::Vector<double> &rhs, const bool refine = false) const = 0;
 
-    /// rhs <- K^{-1} rhs, with UMFPACK's two steps of iterative refinement
-    /// if `refine`.
-    void solve(dealii::Vector<double> &rhs, const bool refine = false) const;
+  protected:
+    /// The rows of K in compressed form with sorted column indices: row r
+    /// holds columns Ai[Ap[r]..Ap[r+1]) and values Ax there. Read as
+    /// compressed columns, the same arrays are K^T.
+    std::vector<long>   Ap, Ai;
+    std::vector<double> Ax;
+
+    virtual void analyse()         = 0;
+    virtual void factorize_numeric() = 0;
+    virtual void free_factors()    = 0;
 
   private:
-    void analyse(const dealii::SparseMatrix<double> &K);
-    void free_symbolic();
-    void free_numeric();
-
-    /// The pattern the symbolic analysis belongs to.
-    const dealii::SparsityPattern *pattern = nullptr;
+    /// The pattern the analysis belongs to, and where deal.II's storage
+    /// order (diagonal first) puts each entry in Ax.
+    const dealii::SparsityPattern *pattern         = nullptr;
     std::size_t                    pattern_entries = 0;
-
-    /// The CSR arrays of K, read by UMFPACK as the CSC arrays of K^T, with
-    /// the column indices of each row sorted; `destination` maps deal.II's
-    /// storage order (diagonal first) to them.
-    std::vector<long>        Ap, Ai;
-    std::vector<double>      Ax;
-    std::vector<std::size_t> destination;
-
-    void *symbolic = nullptr;
-    void *numeric  = nullptr;
-    mutable std::vector<double> control;
-    mutable std::vector<double> x;
+    std::vector<std::size_t>       destination;
   };
 } // namespace spatula
 

@@ -144,9 +144,18 @@ namespace spatula
       linesearch
     };
 
+    enum class DirectSolverKind
+    {
+      automatic,
+      umfpack,
+      klu,
+      mumps
+    };
+
     struct Solver
     {
-      Strategy     strategy                 = Strategy::newton;
+      Strategy         strategy      = Strategy::newton;
+      DirectSolverKind direct_solver = DirectSolverKind::automatic;
       unsigned int max_newton_iterations    = 25;
       double       residual_tolerance       = 1e-9;
       double       step_tolerance           = 1e-12;

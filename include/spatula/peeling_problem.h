@@ -228,7 +228,7 @@ namespace spatula
 
     dealii::AffineConstraints<double> constraints;
     dealii::SparseMatrix<double>      jacobian;
-    DirectSolver                      direct_solver;
+    std::unique_ptr<DirectSolver>     direct_solver;
 
     /// Converged state and its predictor direction du/ds.
     dealii::Vector<double> u;
