@@ -25,6 +25,7 @@ namespace spatula
                       update_values | update_quadrature_points | update_JxW_values)
         , grad_u(cell_quadrature.size())
         , u_face(face_quadrature.size())
+        , AG(fe.n_dofs_per_cell())
       {}
 
       Scratch(const Scratch &s)
@@ -38,6 +39,8 @@ namespace spatula
       FEFaceValues<dim>           face_values;
       std::vector<Tensor<2, dim>> grad_u;
       std::vector<Tensor<1, dim>> u_face;
+      /// A : grad N_j JxW of one quadrature point, for each shape function j.
+      std::vector<Tensor<2, dim>> AG;
     };
 
     struct Copy
@@ -70,8 +73,8 @@ namespace spatula
   {}
 
   /**
-   * Bulk and pad contributions of one cell: the local residual, and with
-   * want_matrix also the local tangent.
+   * Bulk and pad contributions of one cell: the local residual, or with
+   * want_matrix the local tangent instead.
    */
   template <int dim>
   static void assemble_cell(const typename DoFHandler<dim>::active_cell_iterator &cell,
@@ -88,9 +91,10 @@ namespace spatula
     const FEValuesExtractors::Vector displacement(0);
 
     copy.ok = true;
-    copy.R  = 0;
     if (want_matrix)
       copy.K = 0;
+    else
+      copy.R = 0;
     cell->get_dof_indices(copy.dofs);
 
     auto &fv = scratch.fe_values;
@@ -99,7 +103,7 @@ namespace spatula
 
     Tensor<2, dim> P;
     Tensor<4, dim> A;
-    std::vector<Tensor<2, dim>> AG(n);
+    auto          &AG = scratch.AG;
     for (const unsigned int q : fv.quadrature_point_indices())
       {
         const Tensor<2, dim> F = unit_symmetric_tensor<dim>() + scratch.grad_u[q];
@@ -109,13 +113,15 @@ namespace spatula
             return;
           }
         const double JxW = fv.JxW(q);
-        for (unsigned int i = 0; i < n; ++i)
-          {
-            const unsigned int ci = fe.system_to_component_index(i).first;
-            copy.R(i) += (P[ci] * fv.shape_grad(i, q)) * JxW;
-          }
         if (!want_matrix)
-          continue;
+          {
+            for (unsigned int i = 0; i < n; ++i)
+              {
+                const unsigned int ci = fe.system_to_component_index(i).first;
+                copy.R(i) += (P[ci] * fv.shape_grad(i, q)) * JxW;
+              }
+            continue;
+          }
         for (unsigned int j = 0; j < n; ++j)
           {
             const unsigned int    cj = fe.system_to_component_index(j).first;
@@ -165,8 +171,9 @@ namespace spatula
                   const double       Ni = fa.shape_value(i, q) * w;
                   if (Ni == 0.)
                     continue;
-                  copy.R(i) -= Ni * T[ci];
-                  if (want_matrix)
+                  if (!want_matrix)
+                    copy.R(i) -= Ni * T[ci];
+                  else
                     for (unsigned int j = 0; j < n; ++j)
                       {
                         const unsigned int cj = fe.system_to_component_index(j).first;

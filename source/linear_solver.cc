@@ -241,6 +241,11 @@ namespace spatula
         // Silent: no messages, statistics or warnings on any stream.
         id.icntl[0] = id.icntl[1] = id.icntl[2] = -1;
         id.icntl[3]                             = 0;
+        // ICNTL(8) = 0, no scaling: MUMPS would compute one at every
+        // factorisation, a fifth of its time here (perf), and the pivots of
+        // these Jacobians need none (solutions agree with UMFPACK's to
+        // 1e-13, tests/direct_solvers).
+        id.icntl[7] = 0;
       }
       ~Mumps() override
       {

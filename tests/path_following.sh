@@ -7,8 +7,13 @@
 # (history.csv, alpha*) is the same with path following as without.
 source "$(dirname "$0")/run_test.sh"
 export OPENBLAS_NUM_THREADS=1
+# The branch past d hangs on round-off: with KLU (what `auto` takes on this
+# mesh), or with UMFPACK on a Jacobian summed in another order, it had steps
+# where Pi_a fell by 0.03 aJ of 113, or stalled 0.02 nm past d
+# (doc/verification.md). The test pins UMFPACK, with which it was verified.
 scene=(--threads 1 --set "Mesh/Cells along length=60" --set "Mesh/Cells through height=3"
-       --set "Output/Checkpoint interval=0" --set "Output/Timings=false")
+       --set "Output/Checkpoint interval=0" --set "Output/Timings=false"
+       --set "Solver/Direct solver=UMFPACK")
 
 "$spatula" "${scene[@]}" --set "Output/Directory=$work/plain" "$top/parameters/default.prm" \
   > "$work/plain.txt" 2>&1 || { tail "$work/plain.txt"; fail "the run without path following"; }
