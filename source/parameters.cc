@@ -829,7 +829,9 @@ namespace spatula
         "arc-length control (the pull a second unknown, |du| fixed per step), "
         "from a state before d until the strip is detached, into branch.csv. "
         "The displacement-controlled run, history.csv and alpha* stay as "
-        "they are.");
+        "they are. The branch past d is sensitive to round-off (stick/slip "
+        "switching in the remaining contact): it was verified with "
+        "Solver/Direct solver = UMFPACK (doc/verification.md).");
       prm.declare_entry("Start before d",
                         "2",
                         Double(),
