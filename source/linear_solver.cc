@@ -154,11 +154,13 @@ namespace spatula
       {
         if (singular)
           return poison(rhs);
+        if (!refine)
+          return back_substitute(rhs);
         const dealii::Vector<double> b = rhs;
         back_substitute(rhs);
         // KLU has no iterative refinement of its own: two steps of it,
         // r = b - K x, x += K^{-1} r.
-        for (unsigned int k = 0; refine && k < 2; ++k)
+        for (unsigned int k = 0; k < 2; ++k)
           {
             dealii::Vector<double> r = b;
             for (std::size_t i = 0; i + 1 < Ap.size(); ++i)
