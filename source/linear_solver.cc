@@ -114,7 +114,6 @@ namespace spatula
       {
         if (numeric)
           umfpack_dl_free_numeric(&numeric);
-        numeric = nullptr;
         const int status =
           umfpack_dl_numeric(Ap.data(), Ai.data(), Ax.data(), symbolic, &numeric, nullptr, nullptr);
         if (status != UMFPACK_OK && status != UMFPACK_WARNING_singular_matrix)
@@ -196,7 +195,6 @@ namespace spatula
         if (!numeric && !singular)
           throw std::runtime_error("KLU factorisation failed with status " +
                                    std::to_string(common.status));
-        singular = singular || !numeric;
       }
 
       void free_factors() override
