@@ -352,10 +352,21 @@ namespace spatula
                         "Width delta in nm, in [0, 0.1], below d_cut over which the "
                         "sliding threshold is blended to zero by a cubic, so that "
                         "it has no kink at d_cut. 0 is Model EA as published. "
-                        "With s_cut = 0 the kink lies at d_eq, where the attached "
-                        "pad rests, and Newton can stall on it; 0.01 gets past "
-                        "the stall at 54 nm on 60 x 3 cells, but the run still "
-                        "fails later (doc/verification.md).");
+                        "Not for s_cut = 0: the attached pad rests within delta "
+                        "of d_cut = d_eq there, and 0.01 nm takes so much of the "
+                        "threshold away that alpha* rises by 28 degrees "
+                        "(doc/model.md); use Minimum stick width.");
+      prm.declare_entry("Minimum stick width",
+                        "0",
+                        Double(),
+                        "Smallest width g_min in nm, in [0, 0.01], of the stick region "
+                        "|g| < max(T_sl / eps_t, g_min): points whose threshold "
+                        "T_sl is below eps_t g_min stick on the softer spring "
+                        "T_sl / g_min. 0 is Model EA as published. With s_cut = 0 "
+                        "the threshold vanishes where the pad rests and such points "
+                        "flip their slip direction between Newton iterations, so "
+                        "that runs stall; 1e-4 lets them detach, with alpha* "
+                        "within 0.01 degrees of 1e-3 (doc/model.md).");
       prm.leave_subsection();
     }
 
@@ -366,7 +377,8 @@ namespace spatula
       coefficient = prm.get_double("Coefficient");
       s_cut       = prm.get_double("s_cut");
       penalty     = prm.get_double("Penalty");
-      cut_off_smoothing = prm.get_double("Cut-off smoothing");
+      cut_off_smoothing   = prm.get_double("Cut-off smoothing");
+      minimum_stick_width = prm.get_double("Minimum stick width");
       prm.leave_subsection();
       require(coefficient >= 0,
               "Friction/Coefficient",
@@ -378,6 +390,10 @@ namespace spatula
               "Friction/Cut-off smoothing",
               cut_off_smoothing,
               "a width in [0, 0.1] nm");
+      require(minimum_stick_width >= 0 && minimum_stick_width <= 0.01,
+              "Friction/Minimum stick width",
+              minimum_stick_width,
+              "a width in [0, 0.01] nm");
     }
 
     double Loading::pull_angle() const

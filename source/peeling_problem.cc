@@ -68,7 +68,8 @@ namespace spatula
                                                                    prm.friction.coefficient,
                                                                    prm.friction.s_cut,
                                                                    prm.friction.penalty,
-                                                                   prm.friction.cut_off_smoothing),
+                                                                   prm.friction.cut_off_smoothing,
+                                                                   prm.friction.minimum_stick_width),
                                                        x_of(disc.pad.X)) :
                  nullptr)
     , assembly(disc, material, effects_of<dim>(adhesion.get(), friction.get()))

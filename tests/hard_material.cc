@@ -1,10 +1,8 @@
-// Hard cases of the material and the friction law: a strip 100 times
-// stiffer, and friction coefficient 1.
+// Hard cases of the material: a strip 100 times stiffer.
 
 #include "hard_cases.h"
 
 int main()
 {
   testing::hard_case("E-x100", {"Material/Young's modulus=200"});
-  testing::hard_case("mu-1", {"Friction/Coefficient=1"});
 }

@@ -30,6 +30,15 @@ namespace spatula
    * A smoothing width delta > 0 blends the threshold to zero over
    * [d_cut - delta, d_cut] with the cubic w(x) = 1 - 3x^2 + 2x^3, which makes
    * it C1; delta = 0 is Model EA as published.
+   *
+   * With s_cut = 0 the threshold also vanishes where the pad rests, and so
+   * does the stick region |g| < T_sl / eps_t: a point there flips its slip
+   * direction from one Newton iteration to the next. A minimum stick width
+   * g_min > 0 lowers the spring of weakly held points to
+   * k(d) = min(eps_t, T_sl(d) / g_min), so that the stick region is never
+   * narrower than g_min and the traction -T_sl clamp(g / g_min) fades with
+   * the threshold instead of jumping. Points with T_sl >= eps_t g_min are
+   * unaffected; g_min = 0 is Model EA as published.
    */
   class FrictionLaw
   {
@@ -40,17 +49,20 @@ namespace spatula
       double       d_dxi;     ///< dT_t / dxi
       double       d_dd;      ///< dT_t / dd
       ContactState state;
+      double       stiffness; ///< the spring k(d) of the sticking penalty
     };
 
     FrictionLaw(const AdhesionLaw &adhesion,
                 const double       coefficient,
                 const double       s_cut,
                 const double       penalty,
-                const double       smoothing = 0.)
+                const double       smoothing = 0.,
+                const double       minimum_stick_width = 0.)
       : adhesion(adhesion)
       , coefficient(coefficient)
       , penalty(penalty)
       , smoothing(smoothing)
+      , minimum_stick_width(minimum_stick_width)
       , d_cut(s_cut * adhesion.maximum_attraction_gap() +
               (1. - s_cut) * adhesion.equilibrium_gap())
       , traction_at_cut(adhesion.traction(d_cut))
@@ -82,20 +94,21 @@ namespace spatula
     Response evaluate(const double g, const double d) const
     {
       if (d >= d_cut)
-        return {0., 0., 0., ContactState::free};
-      const double trial = -penalty * g;
-      const double limit = threshold(d);
+        return {0., 0., 0., ContactState::free, penalty};
+      const double limit     = threshold(d);
+      const auto [k, dk_dd]  = spring(d, limit);
+      const double trial     = -k * g;
       if (std::abs(trial) < limit * (1. - 1e-10))
-        return {trial, -penalty, 0., ContactState::stick};
+        return {trial, -k, -dk_dd * g, ContactState::stick, k};
       const double s = g > 0 ? 1. : -1.;
-      return {-s * limit, 0., -s * threshold_slope(d), ContactState::slip};
+      return {-s * limit, 0., -s * threshold_slope(d), ContactState::slip, k};
     }
 
     /**
      * The traction of a prescribed branch of the return map, extended past
-     * its own range: sticking stays a penalty spring however far it is
-     * pulled, slipping keeps its direction. Used to solve with the contact
-     * states held fixed (an active-set iteration).
+     * its own range: sticking stays a spring however far it is pulled,
+     * slipping keeps its direction. Used to solve with the contact states
+     * held fixed (an active-set iteration).
      */
     Response evaluate_on_branch(const double       g,
                                 const double       d,
@@ -105,13 +118,20 @@ namespace spatula
       switch (state)
         {
           case ContactState::stick:
-            return {-penalty * g, -penalty, 0., state};
+            {
+              const auto [k, dk_dd] = spring(d, threshold(d));
+              return {-k * g, -k, -dk_dd * g, state, k};
+            }
           case ContactState::slip:
             if (d < d_cut)
-              return {-direction * threshold(d), 0., -direction * threshold_slope(d), state};
-            return {0., 0., 0., state};
+              return {-direction * threshold(d),
+                      0.,
+                      -direction * threshold_slope(d),
+                      state,
+                      spring(d, threshold(d)).first};
+            return {0., 0., 0., state, penalty};
           default:
-            return {0., 0., 0., state};
+            return {0., 0., 0., state, penalty};
         }
     }
 
@@ -123,13 +143,28 @@ namespace spatula
           case ContactState::stick:
             return anchor;
           case ContactState::slip:
-            return xi + r.traction / penalty;
+            return r.stiffness > 0 ? xi + r.traction / r.stiffness : xi;
           default:
             return xi;
         }
     }
 
+    /// The energy T_t^2 / (2 k) of the sticking spring in state r.
+    static double spring_energy(const Response &r)
+    {
+      return r.stiffness > 0 ? 0.5 * r.traction * r.traction / r.stiffness : 0.;
+    }
+
   private:
+    /// The spring k(d) = min(eps_t, T_sl(d) / g_min) and dk/dd, at d < d_cut
+    /// with threshold T_sl(d).
+    std::pair<double, double> spring(const double d, const double limit) const
+    {
+      if (minimum_stick_width <= 0. || limit >= penalty * minimum_stick_width)
+        return {penalty, 0.};
+      return {limit / minimum_stick_width, threshold_slope(d) / minimum_stick_width};
+    }
+
     /// The smoothing factor w and dw/dd at d < d_cut (1 and 0 below the
     /// smoothing width).
     std::pair<double, double> blend(const double d) const
@@ -145,6 +180,7 @@ namespace spatula
     const double      coefficient;
     const double      penalty;
     const double      smoothing; ///< delta in nm
+    const double      minimum_stick_width; ///< g_min in nm
     const double      d_cut;
     const double      traction_at_cut;
   };

@@ -68,7 +68,7 @@ namespace spatula
   /**
    * Adhesive friction, Model EA: the tangential traction of the return map
    * against the committed anchors. Its energy is that of the penalty spring,
-   * T_t^2 / (2 eps_t); it is the same before and after the commit.
+   * T_t^2 / (2 k), k = eps_t unless the minimum stick width lowers it; it is the same before and after the commit.
    */
   template <int dim>
   class FrictionEffect : public PadEffect<dim>
@@ -96,8 +96,7 @@ namespace spatula
 
     double energy(const unsigned int q, const dealii::Point<dim> &x) const override
     {
-      const auto r = law.evaluate(x[0] - history.anchor[q], x[dim - 1]);
-      return 0.5 * r.traction * r.traction / law.penalty;
+      return FrictionLaw::spring_energy(law.evaluate(x[0] - history.anchor[q], x[dim - 1]));
     }
 
     /// The state of the return map at every pad point.
