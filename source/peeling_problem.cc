@@ -689,7 +689,7 @@ namespace spatula
     }
     Vector<double> f_previous(u.size()), f_now(u.size()), du(u.size());
     unsigned int   since_try = 0;
-    double         farthest  = 0., failed_at = 0.;
+    double         farthest = 0., failed_at = 0., stride = pseudo_length;
 
     for (jump.pseudo_steps = 0; jump.pseudo_steps < cp.max_pseudo_steps; ++jump.pseudo_steps)
       {
@@ -715,16 +715,21 @@ namespace spatula
         advance_state(a.u, next, now, true);
         f_previous = f_now;
         reference  = a.u;
+        const double moved = du.linfty_norm();
 
         // The viscosity sets how far a pseudo step moves: aim at a fixed
-        // length, so that slow creep speeds up and the snap itself is
+        // stride, so that slow creep speeds up and the snap itself is
         // resolved; its share of the tangent keeps the viscous problem
-        // well posed where the strip is unstable.
-        const double moved = du.linfty_norm();
-        farthest           = std::max(farthest, moved);
-        // Below a viscosity that just failed it would fail again; that
-        // memory fades as the strip moves on.
-        c = std::max(c * std::clamp(moved / pseudo_length, 0.1, 4.), 2. * failed_at);
+        // well posed where the strip is unstable. Once detached, what is
+        // left is the spring-back of the strip; a soft one (E / 100,
+        // stretched threefold) springs back hundreds of nm, so the stride
+        // doubles each pseudo step from then on. Below a viscosity that
+        // just failed it would fail again; that memory fades as the strip
+        // moves on.
+        farthest = std::max(farthest, moved);
+        if (now.detached)
+          stride = std::min(2. * stride, 64. * pseudo_length);
+        c = std::max(c * std::clamp(moved / stride, 0.1, 4.), 2. * failed_at);
         failed_at *= 0.5;
         if (prm.output.verbose && (jump.pseudo_steps + 1) % 25 == 0)
           std::cout << "      continuation towards ubar " << next.ubar << ": pseudo step "

@@ -37,16 +37,17 @@ add_test(NAME spatula/shipped_scenes
 
 # Without timings from an earlier run (a clean clone), ctest -j2 would start
 # the longest tests last; these are their measured seconds.
-set_tests_properties(tests/hard_peeling.release PROPERTIES COST 140)
-set_tests_properties(tests/hard_material.release PROPERTIES COST 115)
-set_tests_properties(tests/loading_types.release PROPERTIES COST 85)
-set_tests_properties(spatula/study_pipeline PROPERTIES COST 115)
-set_tests_properties(spatula/path_following PROPERTIES COST 170)
-set_tests_properties(tests/penalty.release PROPERTIES COST 100)
-set_tests_properties(tests/direct_solvers.release PROPERTIES COST 160)
-set_tests_properties(tests/adaptive_refinement.release PROPERTIES COST 100)
-set_tests_properties(spatula/resume PROPERTIES COST 50)
-set_tests_properties(spatula/fuzz PROPERTIES COST 115)
+set_tests_properties(tests/hard_peeling.release PROPERTIES COST 180)
+set_tests_properties(tests/hard_material.release PROPERTIES COST 355)
+set_tests_properties(tests/hard_friction.release PROPERTIES COST 190)
+set_tests_properties(tests/loading_types.release PROPERTIES COST 42)
+set_tests_properties(spatula/study_pipeline PROPERTIES COST 110)
+set_tests_properties(spatula/path_following PROPERTIES COST 160)
+set_tests_properties(tests/penalty.release PROPERTIES COST 82)
+set_tests_properties(tests/direct_solvers.release PROPERTIES COST 174)
+set_tests_properties(tests/adaptive_refinement.release PROPERTIES COST 74)
+set_tests_properties(spatula/resume PROPERTIES COST 57)
+set_tests_properties(spatula/fuzz PROPERTIES COST 117)
 
 # ctest -j2 runs two tests at once; OpenBLAS threads would then fight over
 # the two cores (one factorisation 7 x slower, doc/performance.md).
