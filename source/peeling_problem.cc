@@ -727,8 +727,7 @@ namespace spatula
         // just failed it would fail again; that memory fades as the strip
         // moves on.
         farthest = std::max(farthest, moved);
-        if (now.detached)
-          stride = std::min(2. * stride, 64. * pseudo_length);
+        stride = now.detached ? std::min(2. * stride, 64. * pseudo_length) : pseudo_length;
         c = std::max(c * std::clamp(moved / stride, 0.1, 4.), 2. * failed_at);
         failed_at *= 0.5;
         if (prm.output.verbose && (jump.pseudo_steps + 1) % 25 == 0)

@@ -93,6 +93,7 @@ expect "refinement band of zero" "'Mesh/Refinement band' = 0; allowed: a width i
 expect "negative bulk threshold" "'Mesh/Bulk refinement threshold'.*allowed" -- --set "Mesh/Bulk refinement threshold=-1" empty.prm
 expect "cut-off smoothing too wide" "'Friction/Cut-off smoothing' = 0.5 is out of range; allowed: a width in \[0, 0.1\] nm" -- --set "Friction/Cut-off smoothing=0.5" empty.prm
 expect "minimum stick width negative" "'Friction/Minimum stick width' = -0.001 is out of range; allowed: a width in \[0, 0.01\] nm" -- --set "Friction/Minimum stick width=-0.001" empty.prm
+expect "minimum stick width too wide" "'Friction/Minimum stick width' = 0.1 is out of range; allowed: a width in \[0, 0.01\] nm" -- --set "Friction/Minimum stick width=0.1" empty.prm
 expect "refinement levels out of range" "'Mesh/Refinement levels'.*allowed" -- --set "Mesh/Refinement levels=0" empty.prm
 touch "$work/afile"
 expect "unwritable output directory" "'Output/Directory' = 'afile/out' cannot be written \(Not a directory\); allowed: a directory that can be created and written" -- --set "Output/Directory=afile/out" empty.prm

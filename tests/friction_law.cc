@@ -116,27 +116,28 @@ int main()
                  "held branch",
                  testing::values(e_blend));
 
-  // The minimum stick width at s_cut = 0: weakly held points stick on the
-  // softer spring T_sl / g_min.
+  // The minimum stick width at s_cut = 0 (without the smoothing, as the
+  // hard case runs it): weakly held points stick on the softer spring
+  // T_sl / g_min.
   const double               g_min = 1e-4;
-  const spatula::FrictionLaw wide(adhesion, 0.3, 0., 200., delta, g_min);
+  const spatula::FrictionLaw wide(adhesion, 0.3, 0., 200., 0., g_min);
   const double               d_weak = c - 0.002, d_firm = 0.24;
   const double               t_weak = wide.threshold(d_weak);
   testing::check(t_weak > 0. && t_weak < 200. * g_min && wide.threshold(d_firm) > 200. * g_min,
                  "the two test gaps lie below and above the threshold eps_t g_min",
                  testing::values(t_weak, wide.threshold(d_firm)));
   const auto firm_w = wide.evaluate(0.3 * wide.threshold(d_firm) / 200., d_firm);
-  const auto firm_s = smooth.evaluate(0.3 * wide.threshold(d_firm) / 200., d_firm);
+  const auto firm_s = sharp.evaluate(0.3 * wide.threshold(d_firm) / 200., d_firm);
   testing::check(firm_w.traction == firm_s.traction && firm_w.d_dxi == -200. &&
                    firm_w.d_dd == 0. && firm_w.stiffness == 200.,
                  "g_min: a firmly held point keeps the penalty spring");
   const auto weak_in  = wide.evaluate(0.5 * g_min, d_weak);
   const auto weak_out = wide.evaluate(1.5 * g_min, d_weak);
   testing::check(weak_in.state == ContactState::stick &&
-                   std::abs(weak_in.traction + 0.5 * t_weak) < 1e-15 * (1. + t_weak) &&
+                   std::abs(weak_in.traction + 0.5 * t_weak) < 1e-12 * t_weak &&
                    std::abs(weak_in.stiffness - t_weak / g_min) < 1e-12 * t_weak / g_min &&
                    weak_out.state == ContactState::slip &&
-                   std::abs(weak_out.traction + t_weak) < 1e-15 * (1. + t_weak),
+                   std::abs(weak_out.traction + t_weak) < 1e-12 * t_weak,
                  "g_min: a weakly held point sticks for |g| < g_min with T_t = -T_sl g / g_min "
                  "and slips beyond");
   const double edge_gap = wide.evaluate(g_min * (1. - 1e-6), d_weak).traction -
@@ -144,7 +145,7 @@ int main()
   testing::check(std::abs(edge_gap) < 1e-5 * t_weak,
                  "g_min: the traction is continuous at the edge of the stick region",
                  testing::values(edge_gap, t_weak));
-  const double weak_anchor = wide.updated_anchor(10., 9., weak_out);
+  const double weak_anchor = wide.updated_anchor(10., 10. - 1.5 * g_min, weak_out);
   testing::check(std::abs(10. - weak_anchor - g_min) < 1e-12 &&
                    wide.evaluate(10. - weak_anchor, d_weak).state == ContactState::slip,
                  "g_min: slip leaves the point on the edge of its stick region, still slipping");
@@ -158,20 +159,33 @@ int main()
     return std::max(std::abs(dxi - r.d_dxi) / (std::abs(r.d_dxi) + 1e-3),
                     std::abs(dd - r.d_dd) / (std::abs(r.d_dd) + 1e-3));
   };
-  double e_wide = 0.;
+  double e_wide = 0., weakest_margin = 1.;
   for (const double d : {c - 0.002, c - 0.005, c - 0.0005})
-    for (const double t : {-0.6, 0.3, 0.8})
-      {
-        e_wide = std::max(e_wide, fd_wide(t * g_min, d));
-        const auto held = wide.evaluate_on_branch(t * g_min, d, ContactState::stick, 1.);
-        const auto free = wide.evaluate(t * g_min, d);
-        e_wide = std::max(e_wide, std::abs(held.d_dd - free.d_dd) + std::abs(held.traction - free.traction));
-      }
-  testing::check(e_wide < 1e-6,
-                 "g_min: the soft stick tangent (dT_t/dxi = -k, dT_t/dd = -g dk/dd) against "
-                 "finite differences, on and off the held branch",
-                 testing::values(e_wide));
-  testing::check(std::abs(spatula::FrictionLaw::spring_energy(weak_in) -
-                          0.5 * t_weak / g_min * 0.25 * g_min * g_min) < 1e-15,
+    {
+      weakest_margin = std::min(weakest_margin, 1. - wide.threshold(d) / (200. * g_min));
+      for (const double t : {-0.6, 0.3, 0.8})
+        {
+          e_wide          = std::max(e_wide, fd_wide(t * g_min, d));
+          const auto held = wide.evaluate_on_branch(t * g_min, d, ContactState::stick, 1.);
+          const auto free = wide.evaluate(t * g_min, d);
+          e_wide          = std::max(e_wide, std::abs(held.d_dd - free.d_dd) +
+                                               std::abs(held.traction - free.traction) / 1e-3);
+        }
+      // Beyond the stick region the held branch is the extended spring.
+      const auto beyond = wide.evaluate_on_branch(2. * g_min, d, ContactState::stick, 1.);
+      e_wide            = std::max(e_wide, std::abs(beyond.traction + 2. * wide.threshold(d)) /
+                                             wide.threshold(d));
+    }
+  const auto past_cut = wide.evaluate_on_branch(0.5 * g_min, c + 1e-3, ContactState::stick, 1.);
+  testing::check(weakest_margin > 0. && e_wide < 1e-6 && past_cut.traction == 0. &&
+                   past_cut.d_dxi == 0.,
+                 "g_min: at weakly held points the soft stick tangent (dT_t/dxi = -k, "
+                 "dT_t/dd = -g dk/dd) against finite differences, the held stick branch equal "
+                 "to it inside the stick region and the extended spring beyond, nothing held "
+                 "past d_cut",
+                 testing::values(weakest_margin, e_wide, past_cut.traction));
+  const double expected_energy = 0.5 * t_weak / g_min * 0.25 * g_min * g_min;
+  testing::check(std::abs(spatula::FrictionLaw::spring_energy(weak_in) - expected_energy) <
+                   1e-12 * expected_energy,
                  "g_min: the spring energy is k g^2 / 2 with the softer spring");
 }

@@ -106,8 +106,10 @@ namespace spatula
 
     /**
      * The traction of a prescribed branch of the return map, extended past
-     * its own range: sticking stays a spring however far it is pulled,
-     * slipping keeps its direction. Used to solve with the contact states
+     * its own range: sticking stays a spring however far it is pulled (the
+     * spring k(d), which fades with the threshold where g_min lowers it, so
+     * that a held point beyond d_cut carries nothing), slipping keeps its
+     * direction. Used to solve with the contact states
      * held fixed (an active-set iteration).
      */
     Response evaluate_on_branch(const double       g,
@@ -156,8 +158,8 @@ namespace spatula
     }
 
   private:
-    /// The spring k(d) = min(eps_t, T_sl(d) / g_min) and dk/dd, at d < d_cut
-    /// with threshold T_sl(d).
+    /// The spring k(d) = min(eps_t, T_sl(d) / g_min) and dk/dd at gap d with
+    /// threshold T_sl(d) (zero, and so k = 0 for g_min > 0, from d_cut on).
     std::pair<double, double> spring(const double d, const double limit) const
     {
       if (minimum_stick_width <= 0. || limit >= penalty * minimum_stick_width)

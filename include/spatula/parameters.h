@@ -64,6 +64,7 @@ namespace spatula
       double penalty     = 200.;
       /// Width in nm below d_cut over which the threshold is blended to 0.
       double cut_off_smoothing = 0.;
+      /// Smallest width g_min in nm of the stick region (0: Model EA).
       double minimum_stick_width = 0.;
 
       static void declare(dealii::ParameterHandler &prm);
