@@ -20,8 +20,6 @@ for path in runs:
     test = path.split(os.sep)[-3].replace(".release", "")
     run = path.split(os.sep)[-2].replace("output-", "")
     alpha = s.get("alpha_star_deg")
+    alpha = f"{alpha:.4f}" if alpha is not None else "-"
     print(f"| {test} | {run} | {s['status']} | {s['n_steps']} | {s['n_step_cuts']} | {s['n_jumps']} "
-          f"| {s['n_traversed_failures']} | {alpha:.4f} | {s['energy_balance_error']:.1e} |"
-          if alpha is not None else
-          f"| {test} | {run} | {s['status']} | {s['n_steps']} | {s['n_step_cuts']} | {s['n_jumps']} "
-          f"| {s['n_traversed_failures']} | - | {s['energy_balance_error']:.1e} |")
+          f"| {s['n_traversed_failures']} | {alpha} | {s['energy_balance_error']:.1e} |")

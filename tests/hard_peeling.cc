@@ -1,13 +1,11 @@
 // Hard cases of the load path: the pad peels at once (Type I at 90 degrees),
 // it slides a long way under large friction forces before it lets go (Type I
 // at 5 degrees), and a first load step far too large, which must be cut, not
-// fail. The run at
-// 90 degrees also serves the loading types: Type II at theta_sh = 0 is Type I
-// at 90 degrees (model.md §5).
+// fail. The run at 90 degrees also serves the loading types: Type II at
+// theta_sh = 0 is Type I at 90 degrees (model.md §5).
 
 #include "hard_cases.h"
 
-#include <algorithm>
 #include <cmath>
 
 int main()
@@ -20,18 +18,10 @@ int main()
                  testing::values(I90.events.alpha_star, II0.events.alpha_star));
 
   const auto I5 = testing::hard_case("I-5", {"Loading/Peeling angle=5"});
-  double     peak_tangential = 0., peak_normal = 0.;
-  for (const auto &r : I5.records)
-    {
-      peak_tangential = std::max(peak_tangential, std::abs(r.F_T));
-      peak_normal     = std::max(peak_normal, std::abs(r.F_N));
-    }
-  testing::check(peak_tangential > 5. * peak_normal && I5.events.d &&
-                   I5.events.d->ubar > 300.,
+  testing::check(I5.F_T_max > 5. * I5.F_N_max && I5.events.d && I5.events.d->ubar > 300.,
                  "I-5: friction carries a tangential force several times the normal force, "
                  "and the pad slides hundreds of nm before it lets go",
-                 testing::values(peak_tangential, peak_normal,
-                                 I5.events.d ? I5.events.d->ubar : 0.));
+                 testing::values(I5.F_T_max, I5.F_N_max, I5.events.d ? I5.events.d->ubar : 0.));
 
   const auto big = testing::hard_case("first-step-50nm",
                                       {"Loading/Peeling angle=30", "Step control/Initial step=50"},

@@ -95,9 +95,9 @@ namespace spatula
     {
       if (d >= d_cut)
         return {0., 0., 0., ContactState::free, penalty};
-      const double limit     = threshold(d);
-      const auto [k, dk_dd]  = spring(d, limit);
-      const double trial     = -k * g;
+      const double limit    = threshold(d);
+      const auto [k, dk_dd] = spring(d, limit);
+      const double trial    = -k * g;
       if (std::abs(trial) < limit * (1. - 1e-10))
         return {trial, -k, -dk_dd * g, ContactState::stick, k};
       const double s = g > 0 ? 1. : -1.;
@@ -109,8 +109,8 @@ namespace spatula
      * its own range: sticking stays a spring however far it is pulled (the
      * spring k(d), which fades with the threshold where g_min lowers it, so
      * that a held point beyond d_cut carries nothing), slipping keeps its
-     * direction. Used to solve with the contact states
-     * held fixed (an active-set iteration).
+     * direction. Used to solve with the contact states held fixed (an
+     * active-set iteration).
      */
     Response evaluate_on_branch(const double       g,
                                 const double       d,
@@ -121,7 +121,7 @@ namespace spatula
         {
           case ContactState::stick:
             {
-              const auto [k, dk_dd] = spring(d, threshold(d));
+              const auto [k, dk_dd] = spring(d);
               return {-k * g, -k, -dk_dd * g, state, k};
             }
           case ContactState::slip:
@@ -130,7 +130,7 @@ namespace spatula
                       0.,
                       -direction * threshold_slope(d),
                       state,
-                      spring(d, threshold(d)).first};
+                      spring(d).first};
             return {0., 0., 0., state, penalty};
           default:
             return {0., 0., 0., state, penalty};
@@ -165,6 +165,14 @@ namespace spatula
       if (minimum_stick_width <= 0. || limit >= penalty * minimum_stick_width)
         return {penalty, 0.};
       return {limit / minimum_stick_width, threshold_slope(d) / minimum_stick_width};
+    }
+
+    /// The same where the threshold is not at hand; it is evaluated only
+    /// when a minimum stick width is set.
+    std::pair<double, double> spring(const double d) const
+    {
+      return minimum_stick_width > 0. ? spring(d, threshold(d)) :
+                                        std::pair<double, double>(penalty, 0.);
     }
 
     /// The smoothing factor w and dw/dd at d < d_cut (1 and 0 below the

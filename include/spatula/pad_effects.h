@@ -68,7 +68,8 @@ namespace spatula
   /**
    * Adhesive friction, Model EA: the tangential traction of the return map
    * against the committed anchors. Its energy is that of the penalty spring,
-   * T_t^2 / (2 k), k = eps_t unless the minimum stick width lowers it; it is the same before and after the commit.
+   * T_t^2 / (2 k), k = eps_t unless the minimum stick width lowers it; it is
+   * the same before and after the commit.
    */
   template <int dim>
   class FrictionEffect : public PadEffect<dim>
