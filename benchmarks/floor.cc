@@ -71,17 +71,18 @@ int main(int argc, char **argv)
 
       const spatula::NeoHookean<2>  material(prm.material.youngs_modulus,
                                             prm.material.poisson_ratio);
-      const spatula::Assembler<2>   bulk(disc, material, {});
-      const spatula::Assembler<2>  &full = problem.assembler();
+      const spatula::PadEffects<2>  none({});
+      const spatula::PadHistory     no_history;
+      const spatula::Assembler<2>   bulk(disc, material, none);
+      const auto                   &system = problem.system();
       dealii::SparseMatrix<double>  K(disc.sparsity_pattern);
       dealii::Vector<double>        R(u.size()), x(u.size());
-      const auto &constraints = problem.newton_constraints();
+      const auto &constraints = system.constraints();
 
       const double t_bulk =
-        median_time(repeats, [&] { bulk.jacobian(u, constraints, K); });
-      const double t_jacobian =
-        median_time(repeats, [&] { full.jacobian(u, constraints, K); });
-      const double t_residual = median_time(repeats, [&] { full.residual(u, R); });
+        median_time(repeats, [&] { bulk.jacobian(u, {no_history}, constraints, K); });
+      const double t_jacobian = median_time(repeats, [&] { system.jacobian(u, K); });
+      const double t_residual = median_time(repeats, [&] { system.residual(u, R); });
       constraints.condense(R);
       std::cout << "dofs " << u.size() << "\n"
                 << "jacobian_bulk " << t_bulk << "\n"

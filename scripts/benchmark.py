@@ -19,15 +19,15 @@ uniform meshes 120 x 6 to 960 x 48 of degree 2 instead. Not part of ctest:
 speed is measured, not asserted.
 """
 import argparse
-import json
 import os
 import re
 import subprocess
 import sys
 import tempfile
-import time
 
-TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+import spatula_run
+
+TOP = spatula_run.TOP
 SOLVERS = ("umfpack", "klu", "mumps")
 SCENES = {
     "I-30": ("parameters/default.prm", []),
@@ -35,36 +35,17 @@ SCENES = {
 }
 
 
-def sets(entries):
-    return [a for e in entries for a in ("--set", e)]
-
-
 def run(name, extra, threads, work):
     scene, entries = SCENES[name]
     out = os.path.join(work, name)
-    env = dict(os.environ, OPENBLAS_NUM_THREADS=str(threads))
-    command = [os.path.join(TOP, "build", "spatula"), "--threads", str(threads)]
-    command += sets(entries + extra + [f"Output/Directory={out}", "Output/VTU interval=0",
-                                       "Output/Checkpoint interval=0"])
-    start = time.time()
-    text = subprocess.run(command + [os.path.join(TOP, scene)], capture_output=True, text=True,
-                          env=env).stdout
-    wall = time.time() - start
-    summary = json.load(open(os.path.join(out, "summary.json")))
-    sections = {m.group(1).strip(): (float(m.group(2)), int(m.group(3)))
-                for m in re.finditer(r"^    (\S.*?)\s+([\d.e+-]+) s\s+(\d+) calls$", text,
-                                     re.M)}
-    floor = floor_timings(scene, entries + extra + [f"Output/Directory={out}-floor",
-                                                    "Loading/Maximum displacement=10"], threads)
-    return summary, sections, floor, wall
-
-
-def floor_timings(scene, entries, threads):
-    command = [os.path.join(TOP, "build", "spatula-floor"), "--threads", str(threads)]
-    command += sets(entries) + [os.path.join(TOP, scene)]
-    env = dict(os.environ, OPENBLAS_NUM_THREADS=str(threads))
-    text = subprocess.run(command, capture_output=True, text=True, env=env, check=True).stdout
-    return {k: float(v) for k, v in (l.split() for l in text.splitlines())}
+    _, wall = spatula_run.run(scene, entries + extra + ["Output/VTU interval=0",
+                                                       "Output/Checkpoint interval=0"],
+                              out, threads)
+    summary = spatula_run.summary(out)
+    floor = spatula_run.floor(scene, entries + extra + [f"Output/Directory={out}-floor",
+                                                        "Loading/Maximum displacement=10"],
+                              threads)
+    return summary, spatula_run.timings(summary), floor, wall
 
 
 def scaling(threads, plot):
@@ -76,7 +57,7 @@ def scaling(threads, plot):
                    for part in ("f", "s")) + "   (ms)")
     with tempfile.TemporaryDirectory() as work:
         for n in (120, 240, 480, 960):
-            f = floor_timings("parameters/default.prm",
+            f = spatula_run.floor("parameters/default.prm",
                               [f"Mesh/Cells along length={n}", f"Mesh/Cells through height={n // 20}",
                                "Loading/Maximum displacement=1", f"Output/Directory={work}/{n}"],
                               threads)

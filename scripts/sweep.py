@@ -36,9 +36,10 @@ import concurrent.futures
 import itertools
 import json
 import os
-import subprocess
 import sys
 import time
+
+import spatula_run
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
@@ -57,7 +58,7 @@ def expand(sweep, extra=None):
             overrides.update(extra or {})
             name = group["name"]
             for k, v in overrides.items():
-                name = name.replace("{" + k + "}", format_value(v))
+                name = name.replace("{" + k + "}", spatula_run.text(v))
             scenes.append((name, overrides))
     names = [n for n, _ in scenes]
     duplicates = {n for n in names if names.count(n) > 1}
@@ -66,48 +67,29 @@ def expand(sweep, extra=None):
     return scenes
 
 
-def format_value(v):
-    if isinstance(v, float) and v.is_integer():
-        return str(int(v))
-    return str(v)
-
-
 def complete(directory):
-    try:
-        with open(os.path.join(directory, "summary.json")) as f:
-            return json.load(f).get("status") not in (None, "failed", "interrupted")
-    except (OSError, ValueError):
-        return False
+    s = spatula_run.summary(directory)
+    return s is not None and s.get("status") not in (None, "failed", "interrupted")
 
 
 def run_scene(spatula, base, directory, overrides):
-    command = [spatula, "--threads", "1"]
-    for k, v in overrides.items():
-        command += ["--set", f"{k}={format_value(v)}"]
-    command += ["--set", f"Output/Directory={directory}", "--set", "Output/Verbose=false",
-                base]
-    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
-    start = time.time()
-    os.makedirs(directory, exist_ok=True)
     # A killed or interrupted scene goes on from its checkpoint; one that
     # cannot (a checkpoint of another scene, say: exit status 2) starts anew.
+    log, wall = os.path.join(directory, "run.log"), 0.
     status = 2
     if os.path.exists(os.path.join(directory, "checkpoint.bin")):
-        with open(os.path.join(directory, "run.log"), "a") as log:
-            status = subprocess.call(command + ["--resume"], stdout=log,
-                                     stderr=subprocess.STDOUT, env=env, cwd=TOP)
+        status, wall = spatula_run.run(base, overrides, directory, log=log, resume=True,
+                                       executable=spatula)
     if status == 2:
-        with open(os.path.join(directory, "run.log"), "w") as log:
-            status = subprocess.call(command, stdout=log, stderr=subprocess.STDOUT, env=env,
-                                     cwd=TOP)
-    return status, time.time() - start
+        status, more = spatula_run.run(base, overrides, directory, log=log,
+                                       executable=spatula)
+        wall += more
+    return status, wall
 
 
 def describe(directory):
-    try:
-        with open(os.path.join(directory, "summary.json")) as f:
-            s = json.load(f)
-    except (OSError, ValueError):
+    s = spatula_run.summary(directory)
+    if s is None:
         return "no summary"
     text = s["status"]
     if s.get("alpha_star_deg") is not None:

@@ -64,9 +64,9 @@ namespace spatula
   } // namespace
 
   template <int dim>
-  Assembler<dim>::Assembler(const Discretisation<dim>                 &discretisation,
-                            const NeoHookean<dim>                     &material,
-                            const std::vector<const PadEffect<dim> *> &effects)
+  Assembler<dim>::Assembler(const Discretisation<dim> &discretisation,
+                            const NeoHookean<dim>     &material,
+                            const PadEffects<dim>     &effects)
     : discretisation(discretisation)
     , material(material)
     , effects(effects)
@@ -80,7 +80,8 @@ namespace spatula
   static void assemble_cell(const typename DoFHandler<dim>::active_cell_iterator &cell,
                             const Discretisation<dim>                 &disc,
                             const NeoHookean<dim>                     &material,
-                            const std::vector<const PadEffect<dim> *> &effects,
+                            const PadEffects<dim>                     &effects,
+                            const PadContext                          &pad,
                             const Vector<double>                      &u,
                             const bool                                 want_matrix,
                             Scratch<dim>                              &scratch,
@@ -145,7 +146,8 @@ namespace spatula
       }
 
     const unsigned int first = disc.pad.first_point_of_cell[cell->active_cell_index()];
-    if (effects.empty() || first == numbers::invalid_unsigned_int)
+    const auto &list = effects.all();
+    if (list.empty() || first == numbers::invalid_unsigned_int)
       return;
     for (const auto f : cell->face_indices())
       if (cell->face(f)->at_boundary() && cell->face(f)->boundary_id() == BoundaryId::pad)
@@ -158,12 +160,17 @@ namespace spatula
               const Point<dim> x = fa.quadrature_point(q) + scratch.u_face[q];
               Tensor<1, dim>   T;
               Tensor<2, dim>   dT;
-              for (const auto *e : effects)
-                if (!e->add_traction(first + q, x, T, dT))
-                  {
-                    copy.ok = false;
-                    return;
-                  }
+              for (unsigned int e = 0; e < list.size(); ++e)
+                {
+                  const Branch *held =
+                    pad.held && !(*pad.held)[e].empty() ? &(*pad.held)[e][first + q] : nullptr;
+                  if (!list[e]->add_traction(
+                        first + q, x, pad.history.of_effect[e].get(), held, T, dT))
+                    {
+                      copy.ok = false;
+                      return;
+                    }
+                }
               const double w = disc.pad.weight[first + q];
               for (unsigned int i = 0; i < n; ++i)
                 {
@@ -185,7 +192,9 @@ namespace spatula
   }
 
   template <int dim>
-  bool Assembler<dim>::residual(const Vector<double> &u, Vector<double> &R) const
+  bool Assembler<dim>::residual(const Vector<double> &u,
+                                const PadContext     &pad,
+                                Vector<double>       &R) const
   {
     R.reinit(discretisation.dof_handler.n_dofs());
     bool ok = true;
@@ -193,7 +202,7 @@ namespace spatula
       discretisation.dof_handler.begin_active(),
       discretisation.dof_handler.end(),
       [&](const auto &cell, Scratch<dim> &scratch, Copy &copy) {
-        assemble_cell(cell, discretisation, material, effects, u, false, scratch, copy);
+        assemble_cell(cell, discretisation, material, effects, pad, u, false, scratch, copy);
       },
       [&](const Copy &copy) {
         ok = ok && copy.ok;
@@ -214,6 +223,7 @@ namespace spatula
 
   template <int dim>
   bool Assembler<dim>::jacobian(const Vector<double>            &u,
+                                const PadContext                &pad,
                                 const AffineConstraints<double> &constraints,
                                 SparseMatrix<double>            &K,
                                 const Vector<double>            *g,
@@ -227,7 +237,7 @@ namespace spatula
       discretisation.dof_handler.begin_active(),
       discretisation.dof_handler.end(),
       [&](const auto &cell, Scratch<dim> &scratch, Copy &copy) {
-        assemble_cell(cell, discretisation, material, effects, u, true, scratch, copy);
+        assemble_cell(cell, discretisation, material, effects, pad, u, true, scratch, copy);
         copy.has_g = false;
         if (g && b)
           {

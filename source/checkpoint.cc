@@ -16,7 +16,7 @@ namespace spatula
   namespace
   {
     // Changes whenever the layout of a checkpoint does.
-    const std::string magic = "spatula checkpoint 1\n";
+    const std::string magic = "spatula checkpoint 2\n";
 
     std::map<std::string, std::string> entries(const std::string &json)
     {

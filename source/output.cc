@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
+#include <iostream>
 #include <numeric>
 #include <sstream>
 
@@ -130,6 +131,76 @@ namespace spatula
         << std::flush;
   }
 
+  void print_step(const StepRecord &r, const bool rotating)
+  {
+    std::cout << "step " << std::setw(5) << r.step << std::fixed << std::setprecision(4);
+    if (rotating)
+      std::cout << "  theta_sh " << std::setw(9) << r.theta_sh << " deg";
+    else
+      std::cout << "  ubar " << std::setw(10) << r.ubar << " nm";
+    std::cout << "  alpha " << std::setw(8) << r.alpha << " deg"
+              << "  F_res " << std::setw(10) << r.F_res << " nN"
+              << "  newton " << std::setw(2) << r.newton_iterations << "  step "
+              << std::setprecision(6) << r.step_size << (r.jump ? "  (jump)" : "")
+              << std::defaultfloat << std::endl;
+  }
+
+  void print_jump(const Jump &j)
+  {
+    const bool in_rotation = j.theta_sh > 0 && j.ubar == 0;
+    std::cout << "      "
+              << (j.detached        ? "snap-off" :
+                  j.limit_point()   ? "jump" :
+                                      "solver failure passed")
+              << " at " << (in_rotation ? "theta_sh " : "ubar ")
+              << (in_rotation ? j.theta_sh : j.ubar) << ": released " << j.energy_released
+              << " aJ (viscous work " << j.viscous_work << " aJ, " << j.pseudo_steps
+              << " pseudo-time steps); eigenvalue ratio before it " << j.eigenvalue_ratio
+              << std::endl;
+  }
+
+  void print_summary(const RunSummary &s, const bool timings, const std::string &directory)
+  {
+    const auto &ev = s.events;
+    std::cout << "\nstatus: " << s.status;
+    if (!s.message.empty())
+      std::cout << " (" << s.message << ")";
+    std::cout << "\n";
+    const std::pair<const char *, const std::optional<StepRecord> *> points[] = {
+      {"b (peeling starts)", &ev.b},
+      {"c (max F_res)", &ev.c},
+      {"d (last attached)", &ev.d},
+      {"e (detached)", &ev.e}};
+    for (const auto &[name, p] : points)
+      if (*p)
+        std::cout << "  " << std::left << std::setw(20) << name << std::right << "  ubar "
+                  << std::setw(10) << (*p)->ubar << " nm  alpha " << std::setw(10)
+                  << (*p)->alpha << " deg  F_res " << std::setw(10) << (*p)->F_res << " nN\n";
+    if (ev.d)
+      std::cout << "  alpha* = " << std::setprecision(8) << ev.alpha_star
+                << " deg (change against the previous final step " << ev.alpha_star_change
+                << " deg; eigenvalue ratio at d " << ev.eigenvalue_ratio_at_d << ")\n"
+                << std::setprecision(6);
+    const auto n_limit = std::count_if(s.jumps.begin(), s.jumps.end(), [](const Jump &j) {
+      return j.limit_point();
+    });
+    std::cout << "  steps " << s.n_steps << ", Newton iterations " << s.n_newton_iterations
+              << " (+ " << s.n_failed_iterations << " in cut steps, "
+              << s.n_continuation_iterations << " in continuation), step cuts "
+              << s.n_step_cuts << ", jumps " << n_limit << " (+ " << s.jumps.size() - n_limit
+              << " solver failures passed), dofs " << s.n_dofs << "\n"
+              << "  energy balance error " << s.energy_balance_error << " of W_ext\n";
+    if (timings)
+      {
+        std::cout << "  wall time " << s.wall_time << " s\n";
+        for (const auto &t : s.timings)
+          std::cout << "    " << std::left << std::setw(28) << t.section << std::right
+                    << std::setw(10) << t.seconds << " s " << std::setw(8) << t.calls
+                    << " calls\n";
+      }
+    std::cout << "  results in " << directory << std::endl;
+  }
+
   void write_summary(const std::string &filename,
                      const RunSummary  &s,
                      const std::string &parameters_json)
@@ -189,6 +260,12 @@ namespace spatula
     j << "  \"n_dofs\": " << s.n_dofs << ",\n";
     j << "  \"n_mesh_changes\": " << s.n_mesh_changes << ",\n";
     j << "  \"wall_time_s\": " << number(s.wall_time) << ",\n";
+    j << "  \"timings\": {";
+    for (unsigned int i = 0; i < s.timings.size(); ++i)
+      j << (i ? ",\n" : "\n") << "    " << quoted(s.timings[i].section)
+        << ": {\"wall_time_s\": " << number(s.timings[i].seconds)
+        << ", \"calls\": " << s.timings[i].calls << "}";
+    j << (s.timings.empty() ? "},\n" : "\n  },\n");
     j << "  \"parameters\": " << (parameters_json.empty() ? "{}" : parameters_json) << "\n";
     j << "}\n";
 
@@ -267,10 +344,8 @@ namespace spatula
       };
       array("X_nm", [&](unsigned q) { return disc.pad.X[q][0]; });
       array("gap_nm", [&](unsigned q) { return pad.x[q][1]; });
-      array("T_n_GPa", [&](unsigned q) { return pad.T_n[q]; });
-      array("T_t_GPa", [&](unsigned q) { return pad.T_t[q]; });
-      array("state_free0_stick1_slip2",
-            [&](unsigned q) { return static_cast<double>(pad.state[q]); });
+      for (const auto &[name, values] : pad.fields)
+        array(name.c_str(), [&](unsigned q) { return values[q]; });
       out << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
     }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <regex>
 #include <sstream>
 
@@ -11,7 +12,6 @@ namespace spatula
   using dealii::Patterns::Bool;
   using dealii::Patterns::Double;
   using dealii::Patterns::Integer;
-  using dealii::Patterns::Selection;
 
   namespace
   {
@@ -31,6 +31,81 @@ namespace spatula
             space = false;
           }
       return out;
+    }
+
+    /// A default as the .prm file shows it: the shortest text that reads
+    /// back as the same number, exponents without sign or padding (1e+06 -> 1e6).
+    std::string text(const double x)
+    {
+      std::string t;
+      for (int digits = 6; digits <= 17; ++digits)
+        {
+          std::ostringstream s;
+          s << std::setprecision(digits) << x;
+          t = s.str();
+          if (std::stod(t) == x)
+            break;
+        }
+      return std::regex_replace(t, std::regex(R"(e\+?(-?)0*(\d))"), "e$1$2");
+    }
+    std::string text(const unsigned int n)
+    {
+      return std::to_string(n);
+    }
+    std::string text(const bool b)
+    {
+      return b ? "true" : "false";
+    }
+    std::string text(const std::string &s)
+    {
+      return s;
+    }
+
+    /// The names of a selection's values, in the order the .prm file lists
+    /// them: the pattern, the default and the parsing all read this table.
+    template <typename E>
+    using Names = std::vector<std::pair<E, std::string>>;
+
+    const Names<Parameters::LoadingType> loading_types = {{Parameters::LoadingType::I, "I"},
+                                                          {Parameters::LoadingType::II, "II"},
+                                                          {Parameters::LoadingType::III, "III"}};
+    const Names<Parameters::RotationCentre> rotation_centres = {
+      {Parameters::RotationCentre::midpoint, "midpoint"},
+      {Parameters::RotationCentre::corner_R, "R"}};
+    const Names<Parameters::Strategy> strategies = {{Parameters::Strategy::newton, "newton"},
+                                                    {Parameters::Strategy::linesearch, "linesearch"}};
+    const Names<Parameters::DirectSolverKind> direct_solvers = {
+      {Parameters::DirectSolverKind::automatic, "auto"},
+      {Parameters::DirectSolverKind::mumps, "MUMPS"},
+      {Parameters::DirectSolverKind::umfpack, "UMFPACK"},
+      {Parameters::DirectSolverKind::klu, "KLU"}};
+
+    template <typename E>
+    dealii::Patterns::Selection selection(const Names<E> &names)
+    {
+      std::string options;
+      for (const auto &[value, name] : names)
+        options += (options.empty() ? "" : "|") + name;
+      return dealii::Patterns::Selection(options);
+    }
+
+    template <typename E>
+    std::string name(const Names<E> &names, const E e)
+    {
+      for (const auto &[value, n] : names)
+        if (value == e)
+          return n;
+      return "";
+    }
+
+    /// The value of a name the pattern has accepted.
+    template <typename E>
+    E value(const Names<E> &names, const std::string &n)
+    {
+      for (const auto &[value, name] : names)
+        if (name == n)
+          return value;
+      return names.front().first;
     }
 
     std::string format_number(const double x)
@@ -209,26 +284,27 @@ namespace spatula
   {
     void Geometry::declare(ParameterHandler &prm)
     {
+      const Geometry d;
       prm.enter_subsection("Geometry");
       prm.declare_entry("Length",
-                        "200",
+                        text(d.length),
                         Double(),
                         "Length L of the strip in nm (> 0). The strip occupies "
                         "0 <= X <= L, d_eq <= Y <= d_eq + Height.");
       prm.declare_entry("Height",
-                        "10",
+                        text(d.height),
                         Double(),
                         "Thickness h of the strip in nm (> 0).");
       prm.declare_entry(
         "Pad fraction",
-        "0.75",
+        text(d.pad_fraction),
         Double(),
         "Fraction of the bottom face, from the left end P, that is the "
         "adhesive pad PQ; the rest QR is the shaft. In (0, 1]. Q must fall "
         "on a mesh vertex.");
       prm.declare_entry(
         "Width",
-        "330.16",
+        text(d.width),
         Double(),
         "Out-of-plane width w_pad in nm (> 0). Reported forces and energies "
         "are the per-depth values times this width; the default makes the "
@@ -255,14 +331,15 @@ namespace spatula
 
     void Material::declare(ParameterHandler &prm)
     {
+      const Material d;
       prm.enter_subsection("Material");
       prm.declare_entry("Young's modulus",
-                        "2",
+                        text(d.youngs_modulus),
                         Double(),
                         "Young's modulus E in GPa (> 0) of the compressible "
                         "neo-Hookean bulk (plane strain).");
       prm.declare_entry("Poisson's ratio",
-                        "0.2",
+                        text(d.poisson_ratio),
                         Double(),
                         "Poisson's ratio nu, in (-1, 0.5). Lame constants: "
                         "mu = E/(2(1+nu)), lambda = 2 mu nu/(1-2nu).");
@@ -287,20 +364,21 @@ namespace spatula
 
     void Adhesion::declare(ParameterHandler &prm)
     {
+      const Adhesion d;
       prm.enter_subsection("Adhesion");
       prm.declare_entry("Enabled",
-                        "true",
+                        text(d.enabled),
                         Bool(),
                         "Whether the pad feels the coarse-grained Lennard-Jones "
                         "adhesion of the substrate (Sauer & Li). Off: the term "
                         "is neither allocated nor assembled.");
       prm.declare_entry("Hamaker constant",
-                        "0.1",
+                        text(d.hamaker),
                         Double(),
                         "Hamaker constant A_H in aJ (1e-18 J), > 0. The "
                         "reference value 1e-19 J is 0.1 aJ.");
       prm.declare_entry("d0",
-                        "0.4",
+                        text(d.d0),
                         Double(),
                         "Length scale d0 of the Lennard-Jones law in nm (> 0); "
                         "the equilibrium gap is d_eq = 15^(-1/6) d0.");
@@ -320,34 +398,35 @@ namespace spatula
 
     void Friction::declare(ParameterHandler &prm)
     {
+      const Friction d;
       prm.enter_subsection("Friction");
       prm.declare_entry("Enabled",
-                        "true",
+                        text(d.enabled),
                         Bool(),
                         "Whether the pad feels adhesive friction (Model EA of "
                         "Mergel et al. 2019). Needs Adhesion/Enabled = true, "
                         "since the sliding threshold is set by the adhesion "
                         "traction. Off: no friction history is allocated.");
       prm.declare_entry("Coefficient",
-                        "0.3",
+                        text(d.coefficient),
                         Double(),
                         "Friction coefficient mu_s (>= 0) of the sliding "
                         "threshold T_sl = mu_s [T_n(d) - T_n(d_cut)].");
       prm.declare_entry(
         "s_cut",
-        "1.0",
+        text(d.s_cut),
         Double(),
         "Position of the friction cut-off between d_eq (0) and d_max (1): "
         "d_cut = s_cut d_max + (1 - s_cut) d_eq. In [0, 1]. The choice 1 is "
         "the program's default; 0.5 is the main alternative.");
       prm.declare_entry("Penalty",
-                        "200",
+                        text(d.penalty),
                         Double(),
                         "Penalty stiffness eps_t of the regularised sticking "
                         "constraint in GPa/nm (> 0); 100 E / 1 nm by default. "
                         "Results must not depend on it.");
       prm.declare_entry("Cut-off smoothing",
-                        "0",
+                        text(d.cut_off_smoothing),
                         Double(),
                         "Width delta in nm, in [0, 0.1], below d_cut over which the "
                         "sliding threshold is blended to zero by a cubic, so that "
@@ -357,7 +436,7 @@ namespace spatula
                         "threshold away that alpha* rises by 28 degrees "
                         "(doc/model.md); use Minimum stick width.");
       prm.declare_entry("Minimum stick width",
-                        "0",
+                        text(d.minimum_stick_width),
                         Double(),
                         "Smallest width g_min in nm, in [0, 0.01], of the stick region "
                         "|g| < max(T_sl / eps_t, g_min): points whose threshold "
@@ -408,34 +487,35 @@ namespace spatula
 
     void Loading::declare(ParameterHandler &prm)
     {
+      const Loading d;
       prm.enter_subsection("Loading");
       prm.declare_entry(
         "Type",
-        "I",
-        Selection("I|II|III"),
+        name(loading_types, d.type),
+        selection(loading_types),
         "Loading type. I: pull RS at the peeling angle. II: rotate RS by the "
         "shaft angle, then pull at the peeling angle (90 in the study). "
         "III: rotate RS by the shaft angle, then pull along the rotated "
         "shaft (peeling angle = shaft angle).");
       prm.declare_entry("Peeling angle",
-                        "90",
+                        text(d.peeling_angle),
                         Double(),
                         "Angle theta_p of the pull in degrees, in [0, 180], "
                         "from +x (towards the shaft end) to +y. Types I and II; Type III "
                         "ignores it and pulls along the shaft.");
       prm.declare_entry("Shaft angle",
-                        "0",
+                        text(d.shaft_angle),
                         Double(),
                         "Rigid counter-clockwise rotation theta_sh of RS in "
                         "degrees, in [0, 180], applied before the pull. Types "
                         "II and III; must be 0 for Type I.");
       prm.declare_entry("Rotation centre",
-                        "midpoint",
-                        Selection("midpoint|R"),
+                        name(rotation_centres, d.rotation_centre),
+                        selection(rotation_centres),
                         "Point about which RS is rotated: the midpoint of RS "
                         "(default) or the corner R.");
       prm.declare_entry("Maximum displacement",
-                        "1000",
+                        text(d.maximum_displacement),
                         Double(),
                         "Largest pull displacement ubar of RS in nm (> 0). "
                         "Generous by default: a run should end on detachment.");
@@ -445,14 +525,10 @@ namespace spatula
     void Loading::parse(ParameterHandler &prm)
     {
       prm.enter_subsection("Loading");
-      const std::string t = prm.get("Type");
-      type = t == "I" ? LoadingType::I :
-             t == "II" ? LoadingType::II : LoadingType::III;
+      type                 = value(loading_types, prm.get("Type"));
       peeling_angle        = prm.get_double("Peeling angle");
       shaft_angle          = prm.get_double("Shaft angle");
-      rotation_centre      = prm.get("Rotation centre") == "R" ?
-                               RotationCentre::corner_R :
-                               RotationCentre::midpoint;
+      rotation_centre      = value(rotation_centres, prm.get("Rotation centre"));
       maximum_displacement = prm.get_double("Maximum displacement");
       prm.leave_subsection();
       require(peeling_angle >= 0 && peeling_angle <= 180,
@@ -475,44 +551,45 @@ namespace spatula
 
     void StepControl::declare(ParameterHandler &prm)
     {
+      const StepControl d;
       prm.enter_subsection("Step control");
       prm.declare_entry("Initial step",
-                        "0.25",
+                        text(d.initial_step),
                         Double(),
                         "First increment of the pull displacement in nm (> 0).");
       prm.declare_entry(
         "Minimum step",
-        "1e-4",
+        text(d.minimum_step),
         Double(),
         "Smallest increment in nm (> 0). The snap-off point d is bracketed "
         "by cutting the step down to this size.");
       prm.declare_entry("Maximum step",
-                        "2",
+                        text(d.maximum_step),
                         Double(),
                         "Largest increment in nm (>= Minimum step).");
       prm.declare_entry("Growth factor",
-                        "1.5",
+                        text(d.growth_factor),
                         Double(),
                         "Factor (>= 1) by which the step grows after an easy "
                         "step (at most 'Easy iterations' Newton iterations).");
       prm.declare_entry("Cut factor",
-                        "0.5",
+                        text(d.cut_factor),
                         Double(),
                         "Factor in (0, 1) by which a failed step is cut before "
                         "it is retried from the last converged state.");
       prm.declare_entry("Easy iterations",
-                        "4",
+                        text(d.easy_iterations),
                         Integer(0),
                         "A converged step with at most this many Newton "
                         "iterations lets the next step grow.");
       prm.declare_entry("Rotation step",
-                        "1",
+                        text(d.rotation_step),
                         Double(),
                         "Initial increment of the shaft rotation in degrees "
                         "(> 0); it adapts like the pull increment.");
       prm.declare_entry(
         "Jump step",
-        "1e-2",
+        text(d.jump_step),
         Double(),
         "When a step this small (nm) still fails, the stepper tries to pass "
         "the instability by continuation. If that ends attached, it was an "
@@ -520,7 +597,7 @@ namespace spatula
         "'Minimum step' to bracket d. Between Minimum step and Initial step.");
       prm.declare_entry(
         "Jump energy",
-        "1e-3",
+        text(d.jump_energy),
         Double(),
         "A converged step counts as a jump over an instability when it releases "
         "more than this fraction (> 0) of |Pi_a0|: the external work of the "
@@ -529,7 +606,7 @@ namespace spatula
         "stepped over unrecorded.");
       prm.declare_entry(
         "Jump peel rate",
-        "10",
+        text(d.jump_peel_rate),
         Double(),
         "A converged step also counts as a jump when it changes Pi_a more than "
         "this factor (> 1) times as fast, per unit load, as the step before "
@@ -594,41 +671,42 @@ namespace spatula
 
     void Mesh::declare(ParameterHandler &prm)
     {
+      const Mesh d;
       prm.enter_subsection("Mesh");
       prm.declare_entry("Cells along length",
-                        "240",
+                        text(d.cells_along_length),
                         Integer(1),
                         "Number of cells along the strip (>= 1). Q must be a "
                         "vertex: Pad fraction x this number must be an integer.");
       prm.declare_entry("Cells through height",
-                        "12",
+                        text(d.cells_through_height),
                         Integer(1),
                         "Number of cells through the thickness (>= 1).");
       prm.declare_entry("Polynomial degree",
-                        "2",
+                        text(d.polynomial_degree),
                         Integer(1),
                         "Degree p of the FE_Q displacement elements (>= 1).");
       prm.declare_entry(
         "Pad quadrature points",
-        "6",
+        text(d.pad_quadrature_points),
         Integer(1),
         "Gauss points per pad face for the contact terms (>= 1). The "
         "adhesion traction is steep, so the pad needs more than the bulk.");
       prm.declare_entry("Adaptive refinement",
-                        "false",
+                        text(d.adaptive_refinement),
                         Bool(),
                         "Refine the cells near the peel front, and coarsen "
                         "them again once it has moved on (needs adhesion). "
                         "The cell counts above are then the coarse mesh. "
                         "After a mesh change the load step is solved again.");
       prm.declare_entry("Refinement levels",
-                        "2",
+                        text(d.refinement_levels),
                         Integer(1, 8),
                         "Levels of refinement at the peel front above the "
                         "coarse mesh (1 to 8): the cells there are 2^levels "
                         "times smaller.");
       prm.declare_entry("Refinement band",
-                        "4",
+                        text(d.refinement_band),
                         Double(0.),
                         "Width in nm (> 0, reference configuration) around "
                         "the cohesive zone (the pad points where the adhesion "
@@ -636,7 +714,7 @@ namespace spatula
                         "that is refined to the top level; each further band "
                         "of this width is one level coarser.");
       prm.declare_entry("Bulk refinement threshold",
-                        "0",
+                        text(d.bulk_refinement_threshold),
                         Double(0.),
                         "theta >= 0 of the bulk error estimate (Kelly, on the "
                         "displacement), which refines cells away from the front "
@@ -646,7 +724,7 @@ namespace spatula
                         "the estimate out (not computed); doc/accuracy-cost.md "
                         "has what it buys.");
       prm.declare_entry("Refinement interval",
-                        "1",
+                        text(d.refinement_interval),
                         Integer(1),
                         "Converged load steps between two checks whether the "
                         "mesh still follows the front (>= 1).");
@@ -673,15 +751,16 @@ namespace spatula
 
     void Solver::declare(ParameterHandler &prm)
     {
+      const Solver d;
       prm.enter_subsection("Solver");
       prm.declare_entry("Solution strategy",
-                        "newton",
-                        Selection("newton|linesearch"),
+                        name(strategies, d.strategy),
+                        selection(strategies),
                         "KINSOL strategy: full Newton, or Newton with a "
                         "line search.");
       prm.declare_entry("Direct solver",
-                        "auto",
-                        Selection("auto|MUMPS|UMFPACK|KLU"),
+                        name(direct_solvers, d.direct_solver),
+                        selection(direct_solvers),
                         "The sparse direct solver of each Newton iteration; "
                         "all three give the same solutions to round-off. "
                         "auto: KLU on meshes of fewer than 5000 unknowns, "
@@ -691,36 +770,36 @@ namespace spatula
                         "UMFPACK, on the coarse meshes KLU does "
                         "(doc/performance.md).");
       prm.declare_entry("Maximum Newton iterations",
-                        "25",
+                        text(d.max_newton_iterations),
                         Integer(1),
                         "Newton iterations per load step (>= 1) before the "
                         "step counts as failed and is cut.");
       prm.declare_entry(
         "Residual tolerance",
-        "1e-9",
+        text(d.residual_tolerance),
         Double(),
         "Convergence: max-norm of the nodal residual per unit depth, in "
         "nN/nm (> 0). For scale: the work of adhesion is 0.03 nN/nm.");
       prm.declare_entry("Step tolerance",
-                        "1e-12",
+                        text(d.step_tolerance),
                         Double(),
                         "KINSOL's scaled step tolerance in nm (> 0); keep it "
                         "far below the residual tolerance.");
       prm.declare_entry(
         "Divergence factor",
-        "1e6",
+        text(d.divergence_factor),
         Double(),
         "A Newton solve is abandoned when its residual grows by this factor "
         "(> 1) over the first residual of the step.");
       prm.declare_entry(
         "Stagnation iterations",
-        "6",
+        text(d.stagnation_iterations),
         Integer(1),
         "A Newton solve that has taken this many iterations (>= 1) and whose "
         "residual is still above its first one is abandoned; the step is cut.");
       prm.declare_entry(
         "Active set iterations",
-        "25",
+        text(d.active_set_iterations),
         Integer(0),
         "When Newton fails with friction on at a step that may not be cut any "
         "further, the step is solved again with every pad point held on its "
@@ -732,13 +811,8 @@ namespace spatula
     void Solver::parse(ParameterHandler &prm)
     {
       prm.enter_subsection("Solver");
-      strategy = prm.get("Solution strategy") == "linesearch" ? Strategy::linesearch :
-                                                                Strategy::newton;
-      const std::string solver_name = prm.get("Direct solver");
-      direct_solver = solver_name == "KLU"     ? DirectSolverKind::klu :
-                      solver_name == "MUMPS"   ? DirectSolverKind::mumps :
-                      solver_name == "UMFPACK" ? DirectSolverKind::umfpack :
-                                                 DirectSolverKind::automatic;
+      strategy      = value(strategies, prm.get("Solution strategy"));
+      direct_solver = value(direct_solvers, prm.get("Direct solver"));
       max_newton_iterations = prm.get_integer("Maximum Newton iterations");
       residual_tolerance    = prm.get_double("Residual tolerance");
       step_tolerance        = prm.get_double("Step tolerance");
@@ -762,40 +836,41 @@ namespace spatula
 
     void Continuation::declare(ParameterHandler &prm)
     {
+      const Continuation d;
       prm.enter_subsection("Continuation");
       prm.declare_entry(
         "Enabled",
-        "true",
+        text(d.enabled),
         Bool(),
         "Pass instabilities by pseudo-transient continuation: implicit "
         "pseudo-time steps with an artificial viscosity driven to zero. Off: "
         "the run ends at the first instability.");
       prm.declare_entry(
         "Initial viscosity",
-        "1e-2",
+        text(d.initial_viscosity),
         Double(),
         "Artificial viscosity c of the first pseudo-time step (> 0): the "
         "viscous force is c E (u - u_prev) per dof, E the Young's modulus.");
       prm.declare_entry(
         "Pseudo step length",
-        "0.5",
+        text(d.pseudo_step_length),
         Double(),
         "How far (max norm) a pseudo-time step should move the strip, in cell "
         "lengths (> 0); the viscosity adapts to it after every pseudo step.");
       prm.declare_entry(
         "Initial push",
-        "0.01",
+        text(d.initial_push),
         Double(),
         "Past a limit point, continuation starts with a push along the softest "
         "mode of this fraction of the pseudo step length (>= 0): large enough "
         "to leave the saddle quickly, small enough to stay in its basin.");
       prm.declare_entry("Maximum pseudo steps",
-                        "400",
+                        text(d.max_pseudo_steps),
                         Integer(1),
                         "Pseudo-time steps allowed for one jump (>= 1).");
       prm.declare_entry(
         "Detached fraction",
-        "0.05",
+        text(d.detached_fraction),
         Double(),
         "The strip counts as detached when |Pi_a| falls below this fraction "
         "of the initial adhesion energy |Pi_a0|. In (0, 1). The snap-off can "
@@ -836,10 +911,11 @@ namespace spatula
 
     void PathFollowing::declare(ParameterHandler &prm)
     {
+      const PathFollowing d;
       prm.enter_subsection("Path following");
       prm.declare_entry(
         "Enabled",
-        "false",
+        text(d.enabled),
         Bool(),
         "At the snap-off, also trace the equilibrium branch through it by "
         "arc-length control (the pull a second unknown, |du| fixed per step), "
@@ -849,19 +925,19 @@ namespace spatula
         "switching in the remaining contact): it was verified with "
         "Solver/Direct solver = UMFPACK (doc/verification.md).");
       prm.declare_entry("Start before d",
-                        "2",
+                        text(d.start_before_d),
                         Double(),
                         "The traced branch starts at the last converged state "
                         "at least this far (nm of pull, >= 0) before d, so that "
                         "it retraces the displacement-controlled path up to d.");
       prm.declare_entry("Arc step",
-                        "0.05",
+                        text(d.arc_step),
                         Double(),
                         "First arc-length step, in nm of pull along the "
                         "tangent (> 0); it grows after easy steps, up to 20 "
                         "times, and is halved after a failure.");
       prm.declare_entry("Maximum steps",
-                        "3000",
+                        text(d.max_steps),
                         Integer(1),
                         "Arc-length steps allowed for the branch (>= 1).");
       prm.leave_subsection();
@@ -884,32 +960,33 @@ namespace spatula
 
     void Output::declare(ParameterHandler &prm)
     {
+      const Output d;
       prm.enter_subsection("Output");
       prm.declare_entry("Directory",
-                        "output",
+                        text(d.directory),
                         dealii::Patterns::Anything(),
                         "Directory for history.csv, summary.json and the "
                         "VTU/PVD files; created if missing. Relative paths "
                         "are relative to the working directory.");
       prm.declare_entry("VTU interval",
-                        "0",
+                        text(d.vtu_interval),
                         Integer(0),
                         "Write solution-NNNNN.vtu (bulk) and pad-NNNNN.vtu "
                         "(contact) every this many converged steps, plus the "
                         "events; 0 = no VTU output.");
       prm.declare_entry("Checkpoint interval",
-                        "25",
+                        text(d.checkpoint_interval),
                         Integer(0),
                         "Write checkpoint.bin every this many converged steps "
                         "and when a signal stops the run; `spatula --resume "
                         "SCENE.prm` goes on from it as if the run had not "
                         "stopped. Removed when the run ends. 0 = none.");
       prm.declare_entry("Verbose",
-                        "true",
+                        text(d.verbose),
                         Bool(),
                         "Print one progress line per converged step.");
       prm.declare_entry("Timings",
-                        "true",
+                        text(d.timings),
                         Bool(),
                         "Print wall times at the end of a run (tests switch "
                         "this off to compare output).");

@@ -39,11 +39,11 @@ int main()
     const RunSummary run     = problem.run();
     const StepRecord before  = problem.observe();
     const auto [X_old, x_old] = pad_x(problem);
-    const auto       history = problem.friction_effect()->history;
+    const auto       history = *testing::friction_history(problem);
     const unsigned   n_old   = problem.discretisation().dof_handler.n_dofs();
     const bool       changed = problem.follow_front(problem.solution());
     const auto [X_new, x_new] = pad_x(problem);
-    const auto       carried = problem.friction_effect()->history;
+    const auto       carried = *testing::friction_history(problem);
     const unsigned   n_new   = problem.discretisation().dof_handler.n_dofs();
 
     testing::check(run.status == "max_displacement_reached" && changed && n_new > n_old,

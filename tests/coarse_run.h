@@ -4,6 +4,7 @@
 // A run of the default scene on the coarse test mesh (60 x 3 cells of
 // degree 2) with further overrides, quiet, in output-NAME.
 
+#include <spatula/friction_effect.h>
 #include <spatula/peeling_problem.h>
 
 #include "tests.h"
@@ -13,6 +14,13 @@
 
 namespace testing
 {
+  /// The friction history of a problem's converged state (null without
+  /// friction).
+  inline const spatula::ContactHistory *friction_history(const spatula::PeelingProblem<2> &p)
+  {
+    return p.pad_effects().history_of<spatula::FrictionEffect<2>>(p.converged_state().history);
+  }
+
   inline spatula::RunSummary coarse_run(const std::string              &name,
                                         const std::vector<std::string> &overrides)
   {

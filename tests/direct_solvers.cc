@@ -45,11 +45,11 @@ int main()
     {"Mesh/Cells along length=60", "Mesh/Cells through height=3", "Loading/Maximum displacement=10"}));
   problem.run();
   const auto                  &u           = problem.solution();
-  const auto                  &constraints = problem.newton_constraints();
+  const auto                  &constraints = problem.system().constraints();
   dealii::SparseMatrix<double> K(problem.discretisation().sparsity_pattern);
   dealii::Vector<double>       b(u.size());
-  problem.assembler().jacobian(u, constraints, K);
-  problem.assembler().residual(u, b);
+  problem.system().jacobian(u, K);
+  problem.system().residual(u, b);
   constraints.condense(b);
 
   // A singular copy: one free row of zeros.

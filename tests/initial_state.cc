@@ -27,8 +27,7 @@ int main()
                  testing::values(expected));
 
   dealii::Vector<double> R;
-  problem.assembler().residual(problem.solution(), R);
-  problem.newton_constraints().condense(R);
+  problem.system().constrained_residual(problem.solution(), R);
   testing::check(R.linfty_norm() < 0.01 * prm.solver.residual_tolerance,
                  "residual of the initial state below 1/100 of the tolerance: no Newton "
                  "correction",

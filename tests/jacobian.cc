@@ -5,6 +5,7 @@
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/vector.h>
 
+#include <spatula/friction_effect.h>
 #include <spatula/peeling_problem.h>
 
 #include "tests.h"
@@ -22,9 +23,9 @@ namespace
                         const unsigned int                samples)
   {
     const auto &disc = problem.discretisation();
-    const auto &c    = problem.newton_constraints();
+    const auto &c    = problem.system().constraints();
     SparseMatrix<double> K(disc.sparsity_pattern);
-    problem.assembler().jacobian(u, c, K);
+    problem.system().jacobian(u, K);
 
     std::mt19937                           random(7);
     std::uniform_real_distribution<double> uniform(-1., 1.);
@@ -41,8 +42,8 @@ namespace
         Vector<double> up = u, um = u;
         up.add(h, v);
         um.add(-h, v);
-        problem.assembler().residual(up, Rp);
-        problem.assembler().residual(um, Rm);
+        problem.system().residual(up, Rp);
+        problem.system().residual(um, Rm);
         c.condense(Rp);
         c.condense(Rm);
         Rp -= Rm;
@@ -64,7 +65,7 @@ namespace
     Vector<double>                         u = problem.solution();
     std::mt19937                           random(3);
     std::uniform_real_distribution<double> uniform(-1e-3, 1e-3);
-    const auto                            &c = problem.newton_constraints();
+    const auto                            &c = problem.system().constraints();
     for (unsigned int i = 0; i < u.size(); ++i)
       if (!c.is_constrained(i))
         u(i) += uniform(random);
@@ -103,12 +104,14 @@ int main()
     problem.run();
     const Vector<double> u = perturbed(problem);
 
-    const auto *friction = problem.friction_effect();
+    const auto *friction = problem.pad_effects().find<spatula::FrictionEffect<2>>();
+    const auto &history  = *problem.pad_effects().history_of<spatula::FrictionEffect<2>>(
+      problem.converged_state().history);
     const auto  x        = problem.assembler().pad_positions(u);
     unsigned int n[3]    = {0, 0, 0};
     for (unsigned int q = 0; q < x.size(); ++q)
       ++n[static_cast<int>(
-        friction->law.evaluate(x[q][0] - friction->history.anchor[q], x[q][1]).state)];
+        friction->law.evaluate(x[q][0] - history.anchor[q], x[q][1]).state)];
     testing::check(n[0] > 0 && n[1] > 0 && n[2] > 0,
                    "free, sticking and slipping pad points all present",
                    testing::values(n[0], n[1], n[2]));

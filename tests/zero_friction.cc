@@ -1,9 +1,7 @@
 // mu_s = 0 reproduces the frictionless results, and a scene without
 // friction holds no friction history at all.
 
-#include <spatula/peeling_problem.h>
-
-#include "tests.h"
+#include "coarse_run.h"
 
 #include <cmath>
 
@@ -15,14 +13,15 @@ int main()
   auto off = coarse;
   off.push_back("Friction/Enabled=false");
   spatula::PeelingProblem<2> frictionless(testing::scene("output-friction-off", off));
-  testing::check(frictionless.friction_effect() == nullptr,
+  testing::check(frictionless.pad_effects().find<spatula::FrictionEffect<2>>() == nullptr &&
+                   testing::friction_history(frictionless) == nullptr,
                  "Friction/Enabled = false: no friction effect and no history exist");
   const auto a = frictionless.run();
 
   auto zero = coarse;
   zero.push_back("Friction/Coefficient=0");
   spatula::PeelingProblem<2> zero_mu(testing::scene("output-friction-zero", zero));
-  testing::check(zero_mu.friction_effect() != nullptr, "Coefficient = 0 keeps the effect");
+  testing::check(zero_mu.pad_effects().find<spatula::FrictionEffect<2>>() != nullptr, "Coefficient = 0 keeps the effect");
   const auto b = zero_mu.run();
 
   bool same = a.records.size() == b.records.size();

@@ -16,21 +16,24 @@ namespace spatula
   /**
    * The discrete equilibrium R(u) = f_int(u) - f_pad(u) = 0 per unit depth
    * (total Lagrangian), its Jacobian, and the energies. The bulk is
-   * integrated over the cells, the effects only over the pad faces; cells
-   * are processed in parallel by WorkStream.
+   * integrated over the cells, the effects only over the pad faces, with
+   * their committed histories; cells are processed in parallel by
+   * WorkStream.
    */
   template <int dim>
   class Assembler
   {
   public:
-    Assembler(const Discretisation<dim>              &discretisation,
-              const NeoHookean<dim>                  &material,
-              const std::vector<const PadEffect<dim> *> &effects);
+    Assembler(const Discretisation<dim> &discretisation,
+              const NeoHookean<dim>     &material,
+              const PadEffects<dim>     &effects);
 
     /// R(u) with the shares of hanging nodes moved to the nodes they hang
     /// on, and no other constraints (reactions sit in the grip rows). Returns
     /// false where u is inadmissible (J <= 0, a pad point at d <= 0).
-    bool residual(const dealii::Vector<double> &u, dealii::Vector<double> &R) const;
+    bool residual(const dealii::Vector<double> &u,
+                  const PadContext             &pad,
+                  dealii::Vector<double>       &R) const;
 
     /**
      * The Jacobian dR/du at u, condensed with the given homogeneous
@@ -39,6 +42,7 @@ namespace spatula
      * b = -C^T K g: the load term of the linearised equilibrium K du = b dt.
      */
     bool jacobian(const dealii::Vector<double>            &u,
+                  const PadContext                        &pad,
                   const dealii::AffineConstraints<double> &constraints,
                   dealii::SparseMatrix<double>            &K,
                   const dealii::Vector<double>            *g = nullptr,
@@ -51,9 +55,9 @@ namespace spatula
     std::vector<dealii::Point<dim>> pad_positions(const dealii::Vector<double> &u) const;
 
   private:
-    const Discretisation<dim>               &discretisation;
-    const NeoHookean<dim>                   &material;
-    const std::vector<const PadEffect<dim> *> effects;
+    const Discretisation<dim> &discretisation;
+    const NeoHookean<dim>     &material;
+    const PadEffects<dim>     &effects;
   };
 } // namespace spatula
 

@@ -1,10 +1,13 @@
 #ifndef spatula_contact_history_h
 #define spatula_contact_history_h
 
+#include <spatula/checkpoint.h>
 #include <spatula/friction_law.h>
+#include <spatula/pad_effect.h>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <type_traits>
 #include <vector>
@@ -17,7 +20,7 @@ namespace spatula
    * converged step. Newton iterations only read it; commit() is called once
    * per converged step, never from the residual.
    */
-  class ContactHistory
+  class ContactHistory : public EffectHistory
   {
   public:
     /// Every point starts anchored where it is.
@@ -82,6 +85,18 @@ namespace spatula
           h.state[q]    = t < 0.5 ? state[a] : state[b];
         }
       return h;
+    }
+
+    std::unique_ptr<EffectHistory> clone() const override
+    {
+      return std::make_unique<ContactHistory>(*this);
+    }
+
+    void transfer(Checkpoint &c) override
+    {
+      c.transfer(anchor);
+      c.transfer(traction);
+      c.transfer(state);
     }
 
     std::vector<double>       anchor;

@@ -86,6 +86,28 @@ namespace spatula
 
     /// Update b and c with the newest converged state (jumps excluded).
     void observe(const std::vector<StepRecord> &records, const double Pi_a0);
+
+    /// The strip snapped off from `last_attached` to `landed`: d and e, and
+    /// alpha* with the evidence for it.
+    void snapped_off(const StepRecord &last_attached,
+                     const StepRecord &landed,
+                     const double      eigenvalue_ratio,
+                     const double      change_against_coarser_step)
+    {
+      d                     = last_attached;
+      alpha_star            = last_attached.alpha;
+      eigenvalue_ratio_at_d = eigenvalue_ratio;
+      alpha_star_change     = change_against_coarser_step;
+      e                     = landed;
+    }
+  };
+
+  /// The wall time of one part of the run (TimerOutput's sections).
+  struct Timing
+  {
+    std::string  section;
+    double       seconds = 0.;
+    unsigned int calls   = 0;
   };
 
   struct RunSummary
@@ -106,6 +128,7 @@ namespace spatula
     /// max over the run of |energy balance residual| / max(W_ext)
     double       energy_balance_error = 0.;
     double       initial_eigenvalue = 0.;
+    std::vector<Timing> timings;
   };
 } // namespace spatula
 

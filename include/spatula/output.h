@@ -6,9 +6,9 @@
 #include <deal.II/lac/vector.h>
 
 #include <spatula/discretisation.h>
-#include <spatula/friction_law.h>
 #include <spatula/neo_hookean.h>
 #include <spatula/observables.h>
+#include <spatula/pad_effect.h>
 
 #include <fstream>
 #include <string>
@@ -28,17 +28,25 @@ namespace spatula
     std::ofstream out;
   };
 
+  /// The console line of a converged step (rotation stages show theta_sh).
+  void print_step(const StepRecord &r, const bool rotating);
+  /// The console line of an instability passed.
+  void print_jump(const Jump &j);
+  /// The console summary at the end of a run: status, events, alpha*,
+  /// counters, energy balance and, if asked, the timings.
+  void print_summary(const RunSummary &s, const bool timings, const std::string &directory);
+
   /// summary.json, written to a temporary file and renamed into place.
   void write_summary(const std::string &filename,
                      const RunSummary  &summary,
                      const std::string &parameters_json);
 
-  /// What the pad output shows at each contact point.
+  /// What the pad output shows at each contact point: its current position
+  /// and the fields of the scene's effects.
   struct PadField
   {
-    std::vector<dealii::Point<2>> x; ///< current position
-    std::vector<double>           T_n, T_t;
-    std::vector<ContactState>     state;
+    std::vector<dealii::Point<2>> x;
+    PadFields                     fields;
   };
 
   /**

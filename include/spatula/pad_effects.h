@@ -1,135 +1,91 @@
 #ifndef spatula_pad_effects_h
 #define spatula_pad_effects_h
 
-#include <deal.II/base/point.h>
-#include <deal.II/base/tensor.h>
-
 #include <spatula/adhesion_law.h>
-#include <spatula/contact_history.h>
-#include <spatula/friction_law.h>
+#include <spatula/pad_effect.h>
+#include <spatula/parameters.h>
 
+#include <memory>
 #include <vector>
 
 namespace spatula
 {
   /**
-   * A physical effect acting on the pad points: a traction per unit reference
-   * area on the strip as a function of the current position x of the point
-   * (the substrate is the plane x_{dim-1} = 0). Each effect a scene switches
-   * on is one object; an effect that is off does not exist.
+   * The effects a scene switches on, in a fixed order (adhesion, friction),
+   * and the loops over them that the driver needs: one history per effect,
+   * the commit of a step, the carrying to a new mesh, the branches of the
+   * active set. Built by make_pad_effects(); the driver holds this list and
+   * no typed effect.
    */
   template <int dim>
-  class PadEffect
+  class PadEffects
   {
   public:
-    virtual ~PadEffect() = default;
+    using List = std::vector<std::unique_ptr<const PadEffect<dim>>>;
 
-    /// Add the traction T and its derivative dT/dx at pad point q. Returns
-    /// false where the position is inadmissible.
-    virtual bool add_traction(const unsigned int        q,
-                              const dealii::Point<dim> &x,
-                              dealii::Tensor<1, dim>   &T,
-                              dealii::Tensor<2, dim>   &dT_dx) const = 0;
+    explicit PadEffects(List effects);
 
-    /// Energy per unit reference area stored in the effect at point q.
-    virtual double energy(const unsigned int q, const dealii::Point<dim> &x) const = 0;
-  };
-
-  /// Van der Waals adhesion, conservative: T = T_n(d) e_n, energy phi(d).
-  template <int dim>
-  class AdhesionEffect : public PadEffect<dim>
-  {
-  public:
-    explicit AdhesionEffect(const AdhesionLaw &law)
-      : law(law)
-    {}
-
-    bool add_traction(const unsigned int,
-                      const dealii::Point<dim> &x,
-                      dealii::Tensor<1, dim>   &T,
-                      dealii::Tensor<2, dim>   &dT_dx) const override
+    const List &all() const
     {
-      const double d = x[dim - 1];
-      if (!(d > 0.))
-        return false;
-      T[dim - 1] += law.traction(d);
-      dT_dx[dim - 1][dim - 1] += law.stiffness(d);
-      return true;
+      return effects;
     }
 
-    double energy(const unsigned int, const dealii::Point<dim> &x) const override
+    /// The first effect of type E, or null if the scene has none.
+    template <class E>
+    const E *find() const
     {
-      return law.potential(x[dim - 1]);
+      for (const auto &e : effects)
+        if (const auto *p = dynamic_cast<const E *>(e.get()))
+          return p;
+      return nullptr;
     }
 
-    const AdhesionLaw law;
-  };
-
-  /**
-   * Adhesive friction, Model EA: the tangential traction of the return map
-   * against the committed anchors. Its energy is that of the penalty spring,
-   * T_t^2 / (2 k), k = eps_t unless the minimum stick width lowers it; it is
-   * the same before and after the commit.
-   */
-  template <int dim>
-  class FrictionEffect : public PadEffect<dim>
-  {
-  public:
-    FrictionEffect(const FrictionLaw &law, const std::vector<double> &reference_x)
-      : law(law)
-      , history(reference_x)
-    {}
-
-    bool add_traction(const unsigned int        q,
-                      const dealii::Point<dim> &x,
-                      dealii::Tensor<1, dim>   &T,
-                      dealii::Tensor<2, dim>   &dT_dx) const override
+    /// The history of the first effect of type E in h, or null.
+    template <class E>
+    const typename E::History *history_of(const PadHistory &h) const
     {
-      const double g = x[0] - history.anchor[q];
-      const auto   r = held.empty() ?
-                         law.evaluate(g, x[dim - 1]) :
-                         law.evaluate_on_branch(g, x[dim - 1], held[q].state, held[q].direction);
-      T[0] += r.traction;
-      dT_dx[0][0] += r.d_dxi;
-      dT_dx[0][dim - 1] += r.d_dd;
-      return true;
+      for (unsigned int i = 0; i < effects.size(); ++i)
+        if (dynamic_cast<const E *>(effects[i].get()))
+          return static_cast<const typename E::History *>(h.of_effect[i].get());
+      return nullptr;
     }
 
-    double energy(const unsigned int q, const dealii::Point<dim> &x) const override
-    {
-      return FrictionLaw::spring_energy(law.evaluate(x[0] - history.anchor[q], x[dim - 1]));
-    }
+    /// Every effect's history at the unloaded pad points X.
+    PadHistory initial_history(const std::vector<dealii::Point<dim>> &X) const;
 
-    /// The state of the return map at every pad point.
-    struct Branch
-    {
-      ContactState state;
-      double       direction; ///< sign of g when slipping
-    };
+    /// Sums over the effects of their dissipation and commit, per unit depth.
+    double dissipation(const PadHistory                      &h,
+                       const std::vector<dealii::Point<dim>> &x,
+                       const std::vector<double>             &weight) const;
+    double commit(PadHistory                            &h,
+                  const std::vector<dealii::Point<dim>> &x,
+                  const std::vector<double>             &weight) const;
 
-    std::vector<Branch> branches(const std::vector<dealii::Point<dim>> &x) const
-    {
-      std::vector<Branch> b(x.size());
-      for (unsigned int q = 0; q < x.size(); ++q)
-        {
-          const double g = x[q][0] - history.anchor[q];
-          b[q]           = {law.evaluate(g, x[q][dim - 1]).state, g > 0 ? 1. : -1.};
-        }
-      return b;
-    }
+    /// Every history carried to the pad points of a new mesh.
+    PadHistory carried(const PadHistory                      &h,
+                       const std::vector<dealii::Point<dim>> &X_old,
+                       const std::vector<dealii::Point<dim>> &x_old,
+                       const std::vector<dealii::Point<dim>> &X_new,
+                       const std::vector<dealii::Point<dim>> &x_new) const;
 
-    /// Hold every point on the given branch (empty: the return map decides).
-    void hold(const std::vector<Branch> &b)
-    {
-      held = b;
-    }
+    /// The branches of every point for every effect; empty if no law of the
+    /// scene has branches.
+    HeldBranches branches(const PadHistory &h, const std::vector<dealii::Point<dim>> &x) const;
 
-    const FrictionLaw law;
-    ContactHistory    history;
+    /// A point closer than this is in contact: the smallest contact gap of
+    /// the effects (friction's d_cut where friction is on), 0 without any.
+    double contact_gap() const;
+
+    void transfer(PadHistory &h, Checkpoint &c) const;
 
   private:
-    std::vector<Branch> held;
+    List effects;
   };
+
+  /// The effects the scene switches on (the parameters refuse friction
+  /// without adhesion).
+  template <int dim>
+  PadEffects<dim> make_pad_effects(const AllParameters &prm, const AdhesionLaw &law);
 } // namespace spatula
 
 #endif

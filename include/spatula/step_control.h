@@ -58,6 +58,12 @@ namespace spatula
       return current <= jump * (1. + 1e-12);
     }
 
+    /// The size below which a failure is taken for an instability.
+    double jump_size() const
+    {
+      return jump;
+    }
+
     void restart(const double size)
     {
       current  = std::clamp(size, minimum, maximum);

@@ -1,0 +1,49 @@
+#ifndef spatula_path_following_h
+#define spatula_path_following_h
+
+#include <spatula/converged_state.h>
+#include <spatula/energy_balance.h>
+#include <spatula/nonlinear_problem.h>
+#include <spatula/observer.h>
+#include <spatula/output.h>
+#include <spatula/parameters.h>
+
+namespace spatula
+{
+  /**
+   * Arc-length path following through the snap-off (model.md, "Path
+   * following"): the pull becomes a second unknown and each step moves the
+   * state a fixed l2 distance from the last one, so that the equilibrium
+   * branch can be followed past d, where displacement control jumps.
+   */
+  template <int dim>
+  class ArcLengthTracer
+  {
+  public:
+    ArcLengthTracer(const AllParameters      &prm,
+                    NonlinearProblem<dim>    &system,
+                    const EnergyBalance<dim> &balance,
+                    const Observer<dim>      &observer,
+                    ConvergedState<dim>      &state);
+
+    /// Trace from the state `from` through the snap-off at ubar_d until the
+    /// strip is detached, every state into `out`; the state is left where
+    /// the branch ends, for the caller to put back.
+    void trace(const ConvergedState<dim> &from, const double ubar_d, HistoryWriter &out);
+
+  private:
+    using Level = typename LoadPath<dim>::Level;
+
+    /// Newton on the bordered system at arc length ds from the state; v and
+    /// its load level `at` are the start and, converged, the solution.
+    bool arc_newton(dealii::Vector<double> &v, Level &at, const double ds, unsigned int &it);
+
+    const AllParameters      &prm;
+    NonlinearProblem<dim>    &system;
+    const EnergyBalance<dim> &balance;
+    const Observer<dim>      &observer;
+    ConvergedState<dim>      &state;
+  };
+} // namespace spatula
+
+#endif

@@ -1,0 +1,127 @@
+#include <spatula/continuation.h>
+#include <spatula/interrupt.h>
+
+#include <algorithm>
+#include <iostream>
+
+namespace spatula
+{
+  using namespace dealii;
+
+  template <int dim>
+  PseudoTransientContinuation<dim>::PseudoTransientContinuation(const AllParameters      &prm,
+                                                                NonlinearProblem<dim>    &system,
+                                                                const EnergyBalance<dim> &balance,
+                                                                ConvergedState<dim>      &state)
+    : prm(prm)
+    , system(system)
+    , balance(balance)
+    , state(state)
+  {}
+
+  template <int dim>
+  bool PseudoTransientContinuation<dim>::pass(const Level          &next,
+                                              const Vector<double> &unstable_mode,
+                                              Jump                 &jump,
+                                              Attempt              &end,
+                                              Candidate            &c_end,
+                                              unsigned int         &iterations)
+  {
+    system.set_uniform_viscosity();
+    const auto    &cp = prm.continuation;
+    double         c  = cp.initial_viscosity;
+    const double   w  = prm.geometry.width;
+    Vector<double> reference = state.u;
+    system.set_grip_values(reference, next);
+    const double pseudo_length =
+      cp.pseudo_step_length * prm.geometry.length / prm.mesh.cells_along_length;
+
+    // Past a limit point the strip sits near a saddle, from which pseudo time
+    // escapes only slowly; start it off along the softest mode, downhill.
+    if (jump.limit_point())
+      {
+        Vector<double> R;
+        if (system.constrained_residual(reference, R))
+          {
+            const double   scale  = cp.initial_push * pseudo_length / unstable_mode.linfty_norm();
+            Vector<double> pushed = reference;
+            pushed.add(((R * unstable_mode) > 0 ? -1. : 1.) * scale, unstable_mode);
+            system.constraints().distribute(pushed);
+            system.set_grip_values(pushed, next);
+            if (system.residual(pushed, R))
+              reference = pushed;
+          }
+      }
+    const unsigned int n = state.u.size();
+    Vector<double>     f_previous(n), f_now(n), du(n);
+    unsigned int       since_try = 0;
+    double             farthest = 0., failed_at = 0., stride = pseudo_length;
+
+    for (jump.pseudo_steps = 0; jump.pseudo_steps < cp.max_pseudo_steps; ++jump.pseudo_steps)
+      {
+        // A signal must not wait for hundreds of pseudo steps.
+        if (interrupt::requested)
+          return false;
+        const Attempt a = system.solve_from(reference, next, c, &reference, 10, true);
+        iterations += a.newton.iterations;
+        if (!a.newton.converged)
+          {
+            failed_at = c;
+            c *= 4.;
+            if (c > 1e6 * cp.initial_viscosity)
+              return false;
+            continue;
+          }
+        const auto &D = system.viscous_diagonal();
+        for (unsigned int i = 0; i < n; ++i)
+          f_now(i) = c * D(i) * (a.u(i) - reference(i));
+        du = a.u;
+        du -= state.u;
+        jump.viscous_work += w * 0.5 * ((f_previous * du) + (f_now * du));
+        const Candidate now = balance.judge(a.u);
+        balance.advance(state, a.u, next, now, true);
+        f_previous         = f_now;
+        reference          = a.u;
+        const double moved = du.linfty_norm();
+
+        // The viscosity sets how far a pseudo step moves: aim at a fixed
+        // stride, so that slow creep speeds up and the snap itself is
+        // resolved; its share of the tangent keeps the viscous problem
+        // well posed where the strip is unstable. Once detached, what is
+        // left is the spring-back of the strip; a soft one (E / 100,
+        // stretched threefold) springs back hundreds of nm, so the stride
+        // doubles each pseudo step from then on. Below a viscosity that
+        // just failed it would fail again; that memory fades as the strip
+        // moves on.
+        farthest = std::max(farthest, moved);
+        stride   = now.detached ? std::min(2. * stride, 64. * pseudo_length) : pseudo_length;
+        c        = std::max(c * std::clamp(moved / stride, 0.1, 4.), 2. * failed_at);
+        failed_at *= 0.5;
+        if (prm.output.verbose && (jump.pseudo_steps + 1) % 25 == 0)
+          std::cout << "      continuation towards ubar " << next.ubar << ": pseudo step "
+                    << jump.pseudo_steps + 1 << ", viscosity " << c << ", moved " << moved
+                    << " nm" << (now.detached ? ", detached" : "") << std::endl;
+
+        // Plain Newton once the strip has come to rest, or now and then.
+        // Once detached, what is left is the spring-back of a free strip.
+        const bool at_rest = farthest > 0.5 * pseudo_length && moved < 1e-2 * pseudo_length;
+        if (at_rest || now.detached || ++since_try >= 20)
+          {
+            since_try = 0;
+            end       = system.solve_from(reference, next, 0., nullptr, 10);
+            iterations += end.newton.iterations;
+            if (end.newton.converged)
+              {
+                du = end.u;
+                du -= state.u;
+                jump.viscous_work += w * 0.5 * (f_previous * du);
+                c_end = balance.judge(end.u);
+                return true;
+              }
+          }
+      }
+    return false;
+  }
+
+  template class PseudoTransientContinuation<2>;
+} // namespace spatula
