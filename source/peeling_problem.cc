@@ -435,7 +435,7 @@ namespace spatula
     const auto calls = timer.get_summary_data(TimerOutput::n_calls);
     summary.timings.clear();
     for (const auto &[section, seconds] : timer.get_summary_data(TimerOutput::total_wall_time))
-      summary.timings.push_back({section, seconds, calls.at(section)});
+      summary.timings.push_back({section, seconds, static_cast<unsigned int>(calls.at(section))});
     write_summary(prm.output.directory + "/summary.json", summary, prm.json);
     if (prm.output.verbose)
       print_summary(summary, prm.output.timings, prm.output.directory);

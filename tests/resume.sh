@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Nothing lost: a run killed with SIGKILL, or stopped with SIGINT, and then
 # resumed with --resume writes the same history.csv, byte for byte, and the
-# same summary.json (wall time aside) as the run that was never stopped, also
+# same summary.json (wall time and timings aside) as the run that was never stopped, also
 # with adaptive refinement (the resumed run replays the mesh changes);
 # --resume refuses a missing checkpoint and a changed scene, and leaves the
 # checkpoint for the right one.
@@ -33,6 +33,7 @@ import json, sys
 a, b = (json.load(open(f)) for f in sys.argv[1:])
 for s in (a, b):
     s.pop("wall_time_s")
+    s.pop("timings")
     s["parameters"].pop("Output")
 assert a["status"] == "max_displacement_reached" or a["alpha_star_deg"] is not None
 diff = [k for k in a if a[k] != b.get(k)]
