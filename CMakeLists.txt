@@ -10,7 +10,21 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 deal_ii_initialize_cached_variables()
 
-project(spatula LANGUAGES CXX)
+project(spatula VERSION 2.0.0 LANGUAGES CXX)
+
+# The commit the build is configured from, for --version and summary.json.
+execute_process(COMMAND git rev-parse --short HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE spatula_commit
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE spatula_git)
+if(NOT spatula_git EQUAL 0)
+  set(spatula_commit "unknown")
+else()
+  execute_process(COMMAND git diff --quiet HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    RESULT_VARIABLE spatula_dirty ERROR_QUIET)
+  if(NOT spatula_dirty EQUAL 0)
+    string(APPEND spatula_commit "-dirty")
+  endif()
+endif()
 
 file(GLOB spatula_sources ${CMAKE_SOURCE_DIR}/source/*.cc)
 list(REMOVE_ITEM spatula_sources ${CMAKE_SOURCE_DIR}/source/main.cc)
@@ -19,6 +33,8 @@ list(REMOVE_ITEM spatula_sources ${CMAKE_SOURCE_DIR}/source/main.cc)
 # program runs.
 add_library(spatula_core SHARED ${spatula_sources})
 target_include_directories(spatula_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/source/version.cc PROPERTIES
+  COMPILE_DEFINITIONS "SPATULA_VERSION=\"${PROJECT_VERSION}\";SPATULA_COMMIT=\"${spatula_commit}\"")
 deal_ii_setup_target(spatula_core)
 # The direct solvers other than UMFPACK (which deal.II links): KLU from
 # SuiteSparse and MUMPS (its MPI build), both Debian packages deal.II needs.
@@ -32,6 +48,20 @@ target_link_libraries(spatula_core ${KLU_LIBRARY} ${MUMPS_LIBRARY})
 add_executable(spatula ${CMAKE_SOURCE_DIR}/source/main.cc)
 target_link_libraries(spatula spatula_core)
 deal_ii_setup_target(spatula)
+
+# cmake --install build [--prefix DIR]: the program and its library, the
+# shipped scenes, the scripts and the documentation.
+include(GNUInstallDirs)
+set_target_properties(spatula PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS spatula spatula_core
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/parameters/ DESTINATION ${CMAKE_INSTALL_DATADIR}/spatula/parameters)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/scripts/ DESTINATION ${CMAKE_INSTALL_DATADIR}/spatula/scripts
+  USE_SOURCE_PERMISSIONS PATTERN "__pycache__" EXCLUDE)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/doc/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/LICENSE
+  ${CMAKE_SOURCE_DIR}/CHANGELOG.md ${CMAKE_SOURCE_DIR}/CITATION.cff DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 enable_testing()
 add_subdirectory(tests)

@@ -9,8 +9,9 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 # slower on the reference mesh (doc/performance.md); installed, it takes over
 # through the alternatives system. KLU (SuiteSparse) and MUMPS come with
 # deal.II's own dependencies and are named for the direct solver's sake.
-packages=(cmake make g++ libdeal.ii-dev libsuitesparse-dev libmumps-dev libopenblas0-pthread
-          numdiff perl python3-numpy python3-matplotlib)
+# ParaView (pvbatch, under Xvfb) is for scripts/paraview_view.py and its test.
+packages=(cmake make g++ git libdeal.ii-dev libsuitesparse-dev libmumps-dev libopenblas0-pthread
+          numdiff perl python3-numpy python3-matplotlib paraview python3-paraview xvfb xauth)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -4,30 +4,42 @@
 # thicknesses; the shaft lengths) on all cores, and write doc/results.md with
 # its figures. Interrupted, it resumes where it stopped.
 #
-#   scripts/study.sh            the reference discretisation (p = 2, 240 x 12)
-#   scripts/study.sh --fast     degree 1 on the same mesh (about 20 x cheaper,
-#                               alpha* some 0.06 degrees higher)
-#   scripts/study.sh --fast angles   only the sweeps named (angles, thickness, shaft)
+#   scripts/study.sh                     the reference discretisation (240 x 12, degree 2)
+#   scripts/study.sh --preset accurate   the mesh of parameters/accurate.prm (or fast, default)
+#   scripts/study.sh --preset p1         240 x 12 cells of degree 1, 4 pad points
+#   scripts/study.sh --preset accurate angles   only the sweeps named (angles, thickness, shaft)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 "$top/scripts/setup.sh"
 cd "$top"
 
-preset=()
-results=results/study
-note="Reference discretisation: 240 x 12 cells of degree 2, 6 Gauss points per pad face."
-if [ "${1:-}" = "--fast" ]; then
-  shift
-  preset=(--set "Mesh/Polynomial degree=1" --set "Mesh/Pad quadrature points=4")
-  results=results/study-fast
-  note="Fast preset: 240 x 12 cells of degree 1, 4 Gauss points per pad face (alpha* about 0.06 degrees above the reference discretisation, see doc/verification.md)."
+preset=default
+if [ "${1:-}" = "--preset" ]; then
+  preset=${2:?"--preset needs a name: default, fast, accurate or p1"}
+  shift 2
 fi
+case $preset in
+  p1)
+    mesh=(--set "Mesh/Polynomial degree=1" --set "Mesh/Pad quadrature points=4")
+    note="Preset p1: 240 x 12 cells of degree 1, 4 Gauss points per pad face." ;;
+  default|fast|accurate)
+    [ -f "parameters/$preset.prm" ] || { echo "study: no parameters/$preset.prm"; exit 2; }
+    # The preset's Mesh subsection, as the program reads it.
+    mapfile -t mesh < <(build/spatula --print-parameters json "parameters/$preset.prm" |
+      /usr/bin/python3 -c "
+import json, sys
+for k, v in json.load(sys.stdin)['Mesh'].items():
+    print('--set'); print('Mesh/' + k + '=' + v['value'])")
+    note="Preset $preset: the mesh of parameters/$preset.prm." ;;
+  *) echo "study: unknown preset '$preset' (default, fast, accurate or p1)"; exit 2 ;;
+esac
+results=results/study-$preset
 sweeps=()
 for name in "${@:-angles thickness shaft}"; do
   for n in $name; do sweeps+=("parameters/sweeps/$n.json"); done
 done
 
 start=$(date +%s)
-python3 scripts/sweep.py "${preset[@]}" --output "$results" "${sweeps[@]}"
+python3 scripts/sweep.py "${mesh[@]}" --output "$results" "${sweeps[@]}"
 /usr/bin/python3 scripts/report.py --results "$results" --out doc \
-  --note "$note Study run by scripts/study.sh $*; sweep wall time $(( $(date +%s) - start )) s on $(nproc) cores."
+  --note "$note Study run by scripts/study.sh --preset $preset $*; sweep wall time $(( $(date +%s) - start )) s on $(nproc) cores."

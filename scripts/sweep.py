@@ -52,7 +52,9 @@ def expand(sweep, extra=None):
         vary = group.get("vary", {})
         keys = list(vary)
         for values in itertools.product(*(vary[k] for k in keys)):
-            overrides = dict(sweep.get("set", {}))
+            # A study writes no ParaView files unless it asks for them.
+            overrides = {"Output/VTU interval": 0}
+            overrides.update(sweep.get("set", {}))
             overrides.update(group.get("set", {}))
             overrides.update(zip(keys, values))
             overrides.update(extra or {})

@@ -1,6 +1,8 @@
 // The driver's checkpoints: one list of what a resumed run needs, which
 // both writes and reads it.
 
+#include <deal.II/base/multithread_info.h>
+
 #include <spatula/checkpoint.h>
 #include <spatula/output.h>
 #include <spatula/peeling_problem.h>
@@ -19,6 +21,15 @@ namespace spatula
     c.transfer(scene);
     if (c.loading())
       require_same_scene(scene, prm.json);
+    // The assembly's sums depend on how many threads share the cells.
+    unsigned int threads = MultithreadInfo::n_threads();
+    c.transfer(threads);
+    if (c.loading() && threads != MultithreadInfo::n_threads())
+      throw InputError("--resume: the checkpoint was written with --threads " +
+                       std::to_string(threads) + ", this run has " +
+                       std::to_string(MultithreadInfo::n_threads()) +
+                       "; allowed: the thread count of the checkpointed run, so that the "
+                       "history goes on as it would have");
     if (refinement)
       {
         c.transfer(mesh_changes);

@@ -27,7 +27,7 @@ namespace spatula
                                               Candidate            &c_end,
                                               unsigned int         &iterations)
   {
-    system.set_uniform_viscosity();
+    system.set_damping();
     const auto    &cp = prm.continuation;
     double         c  = cp.initial_viscosity;
     const double   w  = prm.geometry.width;
@@ -87,30 +87,36 @@ namespace spatula
         // The viscosity sets how far a pseudo step moves: aim at a fixed
         // stride, so that slow creep speeds up and the snap itself is
         // resolved; its share of the tangent keeps the viscous problem
-        // well posed where the strip is unstable. Once detached, what is
-        // left is the spring-back of the strip; a soft one (E / 100,
+        // well posed where the strip is unstable. Once no pad point is in
+        // contact, what is left is the spring-back of the strip; a soft one (E / 100,
         // stretched threefold) springs back hundreds of nm, so the stride
         // doubles each pseudo step from then on. Below a viscosity that
         // just failed it would fail again; that memory fades as the strip
         // moves on.
         farthest = std::max(farthest, moved);
-        stride   = now.detached ? std::min(2. * stride, 64. * pseudo_length) : pseudo_length;
+        const bool free = now.contact_length == 0.;
+        stride          = free ? std::min(2. * stride, 64. * pseudo_length) : pseudo_length;
         c        = std::max(c * std::clamp(moved / stride, 0.1, 4.), 2. * failed_at);
         failed_at *= 0.5;
         if (prm.output.verbose && (jump.pseudo_steps + 1) % 25 == 0)
           std::cout << "      continuation towards ubar " << next.ubar << ": pseudo step "
                     << jump.pseudo_steps + 1 << ", viscosity " << c << ", moved " << moved
-                    << " nm" << (now.detached ? ", detached" : "") << std::endl;
+                    << " nm" << (free ? ", no contact left" : "") << std::endl;
 
-        // Plain Newton once the strip has come to rest, or now and then.
-        // Once detached, what is left is the spring-back of a free strip.
+        // Plain Newton once the strip has come to rest, or now and then, or
+        // at every pseudo step once nothing touches the substrate (what is
+        // left is the spring-back of a free strip). Its solution is the
+        // landing only within a stride of the flow: from a state in flight
+        // Newton can reach another equilibrium than the one the flow would.
         const bool at_rest = farthest > 0.5 * pseudo_length && moved < 1e-2 * pseudo_length;
-        if (at_rest || now.detached || ++since_try >= 20)
+        if (at_rest || free || ++since_try >= 20)
           {
             since_try = 0;
             end       = system.solve_from(reference, next, 0., nullptr, 10);
             iterations += end.newton.iterations;
-            if (end.newton.converged)
+            du = end.u;
+            du -= reference;
+            if (end.newton.converged && du.linfty_norm() <= stride)
               {
                 du = end.u;
                 du -= state.u;

@@ -79,6 +79,15 @@ namespace spatula
     c.released      = state.energy.released(W, c.stored_energy, D);
     c.Pi_a          = Pa;
     c.detached      = detached(Pa);
+
+    Tensor<1, dim> F;
+    for (unsigned int k = 0; k < disc.grip_dofs.size(); ++k)
+      F[disc.grip_dof_component[k]] += c.residual_raw(disc.grip_dofs[k]);
+    c.F_res             = w * F.norm();
+    const double gap    = effects.contact_gap();
+    for (unsigned int q = 0; q < x.size(); ++q)
+      if (x[q][dim - 1] < gap)
+        c.contact_length += disc.pad.weight[q];
     return c;
   }
 

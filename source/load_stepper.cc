@@ -55,18 +55,18 @@ namespace spatula
 
   LoadStepper::Verdict LoadStepper::classify(const bool   converged,
                                              const double released,
-                                             const bool   detached,
+                                             const bool   lost_contact,
                                              const double Pi_a_change,
                                              const double ds,
                                              const double alpha_before)
   {
     // A converged step may still have leapt over an instability: it then
     // releases energy that a quasi-static step cannot, or, when the pad
-    // slides during the snap and friction books that energy, it lands
-    // detached or loses contact far faster than the step before; either way
-    // d must be bracketed.
+    // slides during the snap and friction books that energy, it loses the
+    // contact, or loses adhesion far faster than the step before; either
+    // way the instability must be bracketed.
     const bool jumped =
-      converged && (std::abs(released) > jump_energy || detached ||
+      converged && (std::abs(released) > jump_energy || lost_contact ||
                     (s.peel_rate >= 0. &&
                      std::abs(Pi_a_change) > jump_energy + prm.jump_peel_rate * s.peel_rate * ds));
     if (converged && !jumped)

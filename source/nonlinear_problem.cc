@@ -1,3 +1,5 @@
+#include <deal.II/fe/fe_values.h>
+
 #include <spatula/nonlinear_problem.h>
 
 #include <cstdlib>
@@ -128,20 +130,27 @@ namespace spatula
   }
 
   template <int dim>
-  double NonlinearProblem<dim>::smallest_eigenvalue(Vector<double> *mode) const
+  double NonlinearProblem<dim>::smallest_eigenvalue(Vector<double>    *mode,
+                                                     const unsigned int iterations,
+                                                     const double       tolerance) const
   {
     // Inverse iteration with the factorised tangent; the constrained rows are
     // decoupled, so a start vector without them never sees them.
     TimerOutput::Scope t(timer, "back-substitution");
     const unsigned int n = disc.dof_handler.n_dofs();
     Vector<double>     x(n), y(n);
-    std::mt19937       random(42);
-    std::uniform_real_distribution<double> uniform(-1., 1.);
-    for (unsigned int i = 0; i < x.size(); ++i)
-      x(i) = newton_constraints.is_constrained(i) ? 0. : uniform(random);
+    if (mode && mode->size() == n && mode->l2_norm() > 0.)
+      x = *mode;
+    else
+      {
+        std::mt19937                           random(42);
+        std::uniform_real_distribution<double> uniform(-1., 1.);
+        for (unsigned int i = 0; i < x.size(); ++i)
+          x(i) = newton_constraints.is_constrained(i) ? 0. : uniform(random);
+      }
     x /= x.l2_norm();
     double lambda = 0.;
-    for (unsigned int k = 0; k < 100; ++k)
+    for (unsigned int k = 0; k < iterations; ++k)
       {
         y = x;
         direct_solver->solve(y);
@@ -151,7 +160,7 @@ namespace spatula
         const double next = 1. / (x * y);
         x                 = y;
         x /= y.l2_norm();
-        const bool done = k > 3 && std::abs(next - lambda) < 1e-8 * std::abs(next);
+        const bool done = k > 3 && std::abs(next - lambda) < tolerance * std::abs(next);
         lambda          = next;
         if (done)
           break;
@@ -171,11 +180,32 @@ namespace spatula
   }
 
   template <int dim>
-  void NonlinearProblem<dim>::set_uniform_viscosity()
+  void NonlinearProblem<dim>::set_damping()
   {
+    double scale = prm.material.youngs_modulus;
+    if (prm.continuation.damping == Parameters::Damping::uniform)
+      damping = 1.;
+    else
+      {
+        // Row sums of the mass matrix; hanging nodes pass theirs on to the
+        // nodes they hang on.
+        damping = 0.;
+        FEValues<dim> fv(disc.fe, disc.cell_quadrature, update_values | update_JxW_values);
+        std::vector<types::global_dof_index> dofs(disc.fe.n_dofs_per_cell());
+        for (const auto &cell : disc.dof_handler.active_cell_iterators())
+          {
+            fv.reinit(cell);
+            cell->get_dof_indices(dofs);
+            for (unsigned int i = 0; i < dofs.size(); ++i)
+              for (const unsigned int q : fv.quadrature_point_indices())
+                damping(dofs[i]) += fv.shape_value(i, q) * fv.JxW(q);
+          }
+        disc.hanging_node_constraints.condense(damping);
+        const double h = prm.geometry.length / prm.mesh.cells_along_length;
+        scale *= disc.fe.degree * disc.fe.degree / (h * h);
+      }
     for (unsigned int i = 0; i < damping.size(); ++i)
-      damping(i) =
-        newton_constraints.is_constrained(i) ? 0. : prm.material.youngs_modulus;
+      damping(i) = newton_constraints.is_constrained(i) ? 0. : scale * damping(i);
   }
 
   template <int dim>

@@ -1,7 +1,18 @@
-#include <spatula/parameters.h>
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
 
+#include <spatula/parameters.h>
+#include <spatula/strings.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cfloat>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <functional>
+#include <numeric>
+#include <set>
 #include <iomanip>
 #include <regex>
 #include <sstream>
@@ -74,6 +85,11 @@ namespace spatula
       {Parameters::RotationCentre::corner_R, "R"}};
     const Names<Parameters::Strategy> strategies = {{Parameters::Strategy::newton, "newton"},
                                                     {Parameters::Strategy::linesearch, "linesearch"}};
+    const Names<Parameters::Damping> dampings = {{Parameters::Damping::lumped_mass, "lumped mass"},
+                                                 {Parameters::Damping::uniform, "uniform"}};
+    const Names<Parameters::PathFollowing::Through> throughs = {
+      {Parameters::PathFollowing::Through::snap_off, "snap-off"},
+      {Parameters::PathFollowing::Through::first_limit_point, "first limit point"}};
     const Names<Parameters::DirectSolverKind> direct_solvers = {
       {Parameters::DirectSolverKind::automatic, "auto"},
       {Parameters::DirectSolverKind::mumps, "MUMPS"},
@@ -184,6 +200,79 @@ namespace spatula
       return "";
     }
 
+    /// Every "Subsection/Entry" the program declares.
+    std::vector<std::string> declared_entries()
+    {
+      ParameterHandler prm;
+      AllParameters::declare(prm);
+      std::ostringstream json;
+      prm.print_parameters(json, ParameterHandler::ShortJSON);
+      boost::property_tree::ptree tree;
+      std::istringstream          in(json.str());
+      boost::property_tree::read_json(in, tree);
+      std::vector<std::string> entries;
+      for (const auto &[section, content] : tree)
+        for (const auto &[entry, value] : content)
+          entries.push_back(section + "/" + entry);
+      return entries;
+    }
+
+    /// Edit distance of two names, case and spaces aside.
+    unsigned int distance(const std::string &a, const std::string &b)
+    {
+      const auto fold = [](const std::string &s) {
+        std::string f;
+        for (const unsigned char c : s)
+          if (!std::isspace(c))
+            f += std::tolower(c);
+        return f;
+      };
+      const std::string x = fold(a), y = fold(b);
+      std::vector<unsigned int> row(y.size() + 1);
+      std::iota(row.begin(), row.end(), 0u);
+      for (std::size_t i = 1; i <= x.size(); ++i)
+        {
+          unsigned int diagonal = row[0];
+          row[0]                = i;
+          for (std::size_t j = 1; j <= y.size(); ++j)
+            {
+              const unsigned int above = row[j];
+              row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (x[i - 1] != y[j - 1])});
+              diagonal = above;
+            }
+        }
+      return row.back();
+    }
+
+    /// "; did you mean 'A' or 'B'?" with the nearest declared names (of
+    /// subsections, or of entries), or a pointer to the listing.
+    std::string did_you_mean(const std::string &name, const bool subsection = false)
+    {
+      std::vector<std::pair<unsigned int, std::string>> near;
+      std::set<std::string> seen;
+      for (const auto &entry : declared_entries())
+        {
+          const std::string candidate = subsection ? entry.substr(0, entry.find('/')) : entry;
+          if (!seen.insert(candidate).second)
+            continue;
+          // Without a subsection the entry name alone is compared.
+          const std::string compared =
+            name.find('/') == std::string::npos && !subsection ?
+              candidate.substr(candidate.find('/') + 1) :
+              candidate;
+          const unsigned int d = distance(name, compared);
+          if (d <= std::max<std::size_t>(2, name.size() / 4))
+            near.emplace_back(d, candidate);
+        }
+      std::sort(near.begin(), near.end());
+      if (near.empty())
+        return " (see spatula --print-parameters)";
+      std::string text = "; did you mean '" + near[0].second + "'";
+      for (std::size_t k = 1; k < std::min<std::size_t>(near.size(), 3); ++k)
+        text += " or '" + near[k].second + "'";
+      return text + "?";
+    }
+
     /// Turn a deal.II parser exception into one line naming entry and values.
     std::string explain_parse_error(const std::string &message,
                                     const std::string &filename)
@@ -215,12 +304,12 @@ namespace spatula
               std::string entry = entry_at_line(filename, std::stoul(line));
               if (entry.empty())
                 entry = n[1];
-              return filename + ":" + line + ": there is no entry '" + entry +
-                     "' (see spatula --print-parameters)";
+              return filename + ":" + line + ": there is no entry '" + entry + "'" +
+                     did_you_mean(entry);
             }
           if (std::regex_search(rest, n, std::regex(R"(no such subsection to be entered: (.*))")))
             return filename + ":" + line + ": there is no subsection '" + std::string(n[1]) +
-                   "' (see spatula --print-parameters)";
+                   "'" + did_you_mean(std::string(n[1]), true);
           return filename + ":" + line + ": " + rest;
         }
       return filename + ": " + text;
@@ -272,8 +361,7 @@ namespace spatula
               throw InputError("--set: entry '" + path + "' has the value '" +
                                value + "'; allowed: " + describe_pattern(m[1]));
             }
-          throw InputError("--set: there is no entry '" + path +
-                           "' (see spatula --print-parameters)");
+          throw InputError("--set: there is no entry '" + path + "'" + did_you_mean(path));
         }
       for (; entered > 0; --entered)
         prm.leave_subsection();
@@ -288,24 +376,24 @@ namespace spatula
       prm.enter_subsection("Geometry");
       prm.declare_entry("Length",
                         text(d.length),
-                        Double(),
+                        Double(0),
                         "Length L of the strip in nm (> 0). The strip occupies "
                         "0 <= X <= L, d_eq <= Y <= d_eq + Height.");
       prm.declare_entry("Height",
                         text(d.height),
-                        Double(),
+                        Double(0),
                         "Thickness h of the strip in nm (> 0).");
       prm.declare_entry(
         "Pad fraction",
         text(d.pad_fraction),
-        Double(),
+        Double(0, 1),
         "Fraction of the bottom face, from the left end P, that is the "
         "adhesive pad PQ; the rest QR is the shaft. In (0, 1]. Q must fall "
         "on a mesh vertex.");
       prm.declare_entry(
         "Width",
         text(d.width),
-        Double(),
+        Double(0),
         "Out-of-plane width w_pad in nm (> 0). Reported forces and energies "
         "are the per-depth values times this width; the default makes the "
         "pad area 150 nm x 330.16 nm = 49 524 nm^2.");
@@ -335,12 +423,12 @@ namespace spatula
       prm.enter_subsection("Material");
       prm.declare_entry("Young's modulus",
                         text(d.youngs_modulus),
-                        Double(),
+                        Double(0),
                         "Young's modulus E in GPa (> 0) of the compressible "
                         "neo-Hookean bulk (plane strain).");
       prm.declare_entry("Poisson's ratio",
                         text(d.poisson_ratio),
-                        Double(),
+                        Double(-1, 0.5),
                         "Poisson's ratio nu, in (-1, 0.5). Lame constants: "
                         "mu = E/(2(1+nu)), lambda = 2 mu nu/(1-2nu).");
       prm.leave_subsection();
@@ -374,12 +462,12 @@ namespace spatula
                         "is neither allocated nor assembled.");
       prm.declare_entry("Hamaker constant",
                         text(d.hamaker),
-                        Double(),
+                        Double(0),
                         "Hamaker constant A_H in aJ (1e-18 J), > 0. The "
                         "reference value 1e-19 J is 0.1 aJ.");
       prm.declare_entry("d0",
                         text(d.d0),
-                        Double(),
+                        Double(0),
                         "Length scale d0 of the Lennard-Jones law in nm (> 0); "
                         "the equilibrium gap is d_eq = 15^(-1/6) d0.");
       prm.leave_subsection();
@@ -409,25 +497,25 @@ namespace spatula
                         "traction. Off: no friction history is allocated.");
       prm.declare_entry("Coefficient",
                         text(d.coefficient),
-                        Double(),
+                        Double(0),
                         "Friction coefficient mu_s (>= 0) of the sliding "
                         "threshold T_sl = mu_s [T_n(d) - T_n(d_cut)].");
       prm.declare_entry(
         "s_cut",
         text(d.s_cut),
-        Double(),
+        Double(0, 1),
         "Position of the friction cut-off between d_eq (0) and d_max (1): "
         "d_cut = s_cut d_max + (1 - s_cut) d_eq. In [0, 1]. The choice 1 is "
         "the program's default; 0.5 is the main alternative.");
       prm.declare_entry("Penalty",
                         text(d.penalty),
-                        Double(),
+                        Double(0),
                         "Penalty stiffness eps_t of the regularised sticking "
                         "constraint in GPa/nm (> 0); 100 E / 1 nm by default. "
                         "Results must not depend on it.");
       prm.declare_entry("Cut-off smoothing",
                         text(d.cut_off_smoothing),
-                        Double(),
+                        Double(0, 0.1),
                         "Width delta in nm, in [0, 0.1], below d_cut over which the "
                         "sliding threshold is blended to zero by a cubic, so that "
                         "it has no kink at d_cut. 0 is Model EA as published. "
@@ -437,7 +525,7 @@ namespace spatula
                         "(doc/model.md); use Minimum stick width.");
       prm.declare_entry("Minimum stick width",
                         text(d.minimum_stick_width),
-                        Double(),
+                        Double(0, 0.01),
                         "Smallest width g_min in nm, in [0, 0.01], of the stick region "
                         "|g| < max(T_sl / eps_t, g_min): points whose threshold "
                         "T_sl is below eps_t g_min stick on the softer spring "
@@ -499,24 +587,25 @@ namespace spatula
         "shaft (peeling angle = shaft angle).");
       prm.declare_entry("Peeling angle",
                         text(d.peeling_angle),
-                        Double(),
+                        Double(0, 180),
                         "Angle theta_p of the pull in degrees, in [0, 180], "
                         "from +x (towards the shaft end) to +y. Types I and II; Type III "
                         "ignores it and pulls along the shaft.");
       prm.declare_entry("Shaft angle",
                         text(d.shaft_angle),
-                        Double(),
+                        Double(0, 180),
                         "Rigid counter-clockwise rotation theta_sh of RS in "
                         "degrees, in [0, 180], applied before the pull. Types "
                         "II and III; must be 0 for Type I.");
       prm.declare_entry("Rotation centre",
                         name(rotation_centres, d.rotation_centre),
                         selection(rotation_centres),
-                        "Point about which RS is rotated: the midpoint of RS "
-                        "(default) or the corner R.");
+                        "Point about which RS is rotated: midpoint (the "
+                        "midpoint of RS, the default) or R (the corner R, "
+                        "bottom right).");
       prm.declare_entry("Maximum displacement",
                         text(d.maximum_displacement),
-                        Double(),
+                        Double(0),
                         "Largest pull displacement ubar of RS in nm (> 0). "
                         "Generous by default: a run should end on detachment.");
       prm.leave_subsection();
@@ -555,26 +644,26 @@ namespace spatula
       prm.enter_subsection("Step control");
       prm.declare_entry("Initial step",
                         text(d.initial_step),
-                        Double(),
+                        Double(0),
                         "First increment of the pull displacement in nm (> 0).");
       prm.declare_entry(
         "Minimum step",
         text(d.minimum_step),
-        Double(),
+        Double(0),
         "Smallest increment in nm (> 0). The snap-off point d is bracketed "
         "by cutting the step down to this size.");
       prm.declare_entry("Maximum step",
                         text(d.maximum_step),
-                        Double(),
+                        Double(0),
                         "Largest increment in nm (>= Minimum step).");
       prm.declare_entry("Growth factor",
                         text(d.growth_factor),
-                        Double(),
+                        Double(1),
                         "Factor (>= 1) by which the step grows after an easy "
                         "step (at most 'Easy iterations' Newton iterations).");
       prm.declare_entry("Cut factor",
                         text(d.cut_factor),
-                        Double(),
+                        Double(0, 1),
                         "Factor in (0, 1) by which a failed step is cut before "
                         "it is retried from the last converged state.");
       prm.declare_entry("Easy iterations",
@@ -584,13 +673,13 @@ namespace spatula
                         "iterations lets the next step grow.");
       prm.declare_entry("Rotation step",
                         text(d.rotation_step),
-                        Double(),
+                        Double(0),
                         "Initial increment of the shaft rotation in degrees "
                         "(> 0); it adapts like the pull increment.");
       prm.declare_entry(
         "Jump step",
         text(d.jump_step),
-        Double(),
+        Double(0),
         "When a step this small (nm) still fails, the stepper tries to pass "
         "the instability by continuation. If that ends attached, it was an "
         "intermediate jump; if it ends detached, the step is cut on down to "
@@ -598,7 +687,7 @@ namespace spatula
       prm.declare_entry(
         "Jump energy",
         text(d.jump_energy),
-        Double(),
+        Double(0),
         "A converged step counts as a jump over an instability when it releases "
         "more than this fraction (> 0) of |Pi_a0|: the external work of the "
         "step minus the change of stored energy and the friction dissipation. "
@@ -607,13 +696,38 @@ namespace spatula
       prm.declare_entry(
         "Jump peel rate",
         text(d.jump_peel_rate),
-        Double(),
+        Double(1),
         "A converged step also counts as a jump when it changes Pi_a more than "
         "this factor (> 1) times as fast, per unit load, as the step before "
         "(plus the jump energy): when the pad slides, friction books the "
         "energy a local snap releases, and only the sudden loss of contact "
         "shows it. Such a leap would land on another branch of the "
         "path-dependent friction problem.");
+      prm.declare_entry(
+        "Leap departure",
+        text(d.leap_departure),
+        Double(0),
+        "A converged step also counts as a jump when Newton took its solution "
+        "farther from the predictor than the predictor went from the last "
+        "state, by this factor (> 0, l2 norms): on the path the ratio is a "
+        "few per cent (the predictor is exact to first order), at a kink of "
+        "the path (points switching between stick and slip) up to 1.3 "
+        "whatever the step, where Newton converged across a snap-through "
+        "onto another branch 2-12 (doc/model.md). Such a step is cut, and "
+        "passed by continuation at the jump step.");
+      prm.declare_entry(
+        "Leap velocity drop",
+        text(d.leap_velocity_drop),
+        Double(1),
+        "A converged step also counts as a jump when the tangent velocity "
+        "du/ds at its solution is this factor (> 1) smaller than at the last "
+        "state (l2 norms): du/ds grows without bound towards a limit point, "
+        "so a step that passed one lands where it is far smaller, also when "
+        "the predictor itself pointed across. Measured across folds: 0.21 "
+        "(Type II at 75 degrees, 240 x 12 cells of degree 1) and 0.34 (the "
+        "same on 120 x 6 cells refined once); along paths, also just before "
+        "and after a fold, 0.76-3.05. The default 2 lies between the two in "
+        "the geometric mean (doc/model.md).");
       prm.leave_subsection();
     }
 
@@ -630,6 +744,8 @@ namespace spatula
       jump_step       = prm.get_double("Jump step");
       jump_energy     = prm.get_double("Jump energy");
       jump_peel_rate  = prm.get_double("Jump peel rate");
+      leap_departure  = prm.get_double("Leap departure");
+      leap_velocity_drop = prm.get_double("Leap velocity drop");
       prm.leave_subsection();
       require(initial_step > 0,
               "Step control/Initial step",
@@ -659,6 +775,14 @@ namespace spatula
               "Step control/Jump peel rate",
               jump_peel_rate,
               "a factor > 1");
+      require(leap_velocity_drop > 1,
+              "Step control/Leap velocity drop",
+              leap_velocity_drop,
+              "a factor > 1");
+      require(leap_departure > 0,
+              "Step control/Leap departure",
+              leap_departure,
+              "a factor > 0");
       require(jump_energy > 0,
               "Step control/Jump energy",
               jump_energy,
@@ -756,8 +880,8 @@ namespace spatula
       prm.declare_entry("Solution strategy",
                         name(strategies, d.strategy),
                         selection(strategies),
-                        "KINSOL strategy: full Newton, or Newton with a "
-                        "line search.");
+                        "KINSOL strategy: newton (full Newton), or linesearch "
+                        "(Newton with a line search).");
       prm.declare_entry("Direct solver",
                         name(direct_solvers, d.direct_solver),
                         selection(direct_solvers),
@@ -777,18 +901,18 @@ namespace spatula
       prm.declare_entry(
         "Residual tolerance",
         text(d.residual_tolerance),
-        Double(),
+        Double(0),
         "Convergence: max-norm of the nodal residual per unit depth, in "
         "nN/nm (> 0). For scale: the work of adhesion is 0.03 nN/nm.");
       prm.declare_entry("Step tolerance",
                         text(d.step_tolerance),
-                        Double(),
+                        Double(0),
                         "KINSOL's scaled step tolerance in nm (> 0); keep it "
                         "far below the residual tolerance.");
       prm.declare_entry(
         "Divergence factor",
         text(d.divergence_factor),
-        Double(),
+        Double(1),
         "A Newton solve is abandoned when its residual grows by this factor "
         "(> 1) over the first residual of the step.");
       prm.declare_entry(
@@ -846,21 +970,33 @@ namespace spatula
         "pseudo-time steps with an artificial viscosity driven to zero. Off: "
         "the run ends at the first instability.");
       prm.declare_entry(
+        "Damping",
+        name(dampings, d.damping),
+        selection(dampings),
+        "The operator M of the pseudo-time flow M du/dt = -R(u) that decides "
+        "where an instability lands (doc/model.md). lumped mass: the "
+        "row-sum lumped mass matrix, as in damped dynamics (the physical "
+        "choice); uniform: the same weight on every free dof (the program "
+        "before version 2, whose flow path depends on the element degree "
+        "and the refinement).");
+      prm.declare_entry(
         "Initial viscosity",
         text(d.initial_viscosity),
-        Double(),
+        Double(0),
         "Artificial viscosity c of the first pseudo-time step (> 0): the "
-        "viscous force is c E (u - u_prev) per dof, E the Young's modulus.");
+        "viscous force is c E M (u - u_prev), E the Young's modulus and M "
+        "the damping, scaled so that it is 1 per dof of an interior node "
+        "of the coarse mesh of degree 1.");
       prm.declare_entry(
         "Pseudo step length",
         text(d.pseudo_step_length),
-        Double(),
+        Double(0),
         "How far (max norm) a pseudo-time step should move the strip, in cell "
         "lengths (> 0); the viscosity adapts to it after every pseudo step.");
       prm.declare_entry(
         "Initial push",
         text(d.initial_push),
-        Double(),
+        Double(0),
         "Past a limit point, continuation starts with a push along the softest "
         "mode of this fraction of the pseudo step length (>= 0): large enough "
         "to leave the saddle quickly, small enough to stay in its basin.");
@@ -869,15 +1005,23 @@ namespace spatula
                         Integer(1),
                         "Pseudo-time steps allowed for one jump (>= 1).");
       prm.declare_entry(
+        "Contact loss fraction",
+        text(d.contact_loss_fraction),
+        Double(0, 1),
+        "An instability (a limit point, or a jump the continuation finds) "
+        "ends the load-bearing contact, and so is the snap-off with d the "
+        "state before it, when it leaves no pad point in contact, or when it "
+        "shrinks the contact and the force of the grip after it is below "
+        "this fraction of the force before it. In (0, 1). Snap-offs take "
+        "the force to 5-30 % of its value at d, the jumps that re-attach or "
+        "shorten the contact keep 60-110 % (doc/model.md).");
+      prm.declare_entry(
         "Detached fraction",
         text(d.detached_fraction),
-        Double(),
-        "The strip counts as detached when |Pi_a| falls below this fraction "
-        "of the initial adhesion energy |Pi_a0|. In (0, 1). The snap-off can "
-        "leave a remnant of a few nm at the pad's free end holding a small "
-        "force (about 2 % of |Pi_a0| for Type III at 60 deg); the last "
-        "attached state before the snap keeps about 7 % (Type I), so the "
-        "threshold lies between the two.");
+        Double(0, 1),
+        "Path following ends its branch once |Pi_a| has fallen below this "
+        "fraction of |Pi_a0|, or no pad point is in contact. In (0, 1). It "
+        "decides neither d nor where an instability lands (doc/model.md).");
       prm.leave_subsection();
     }
 
@@ -885,10 +1029,12 @@ namespace spatula
     {
       prm.enter_subsection("Continuation");
       enabled           = prm.get_bool("Enabled");
+      damping           = value(dampings, prm.get("Damping"));
       initial_viscosity = prm.get_double("Initial viscosity");
       pseudo_step_length = prm.get_double("Pseudo step length");
       initial_push       = prm.get_double("Initial push");
       max_pseudo_steps  = prm.get_integer("Maximum pseudo steps");
+      contact_loss_fraction = prm.get_double("Contact loss fraction");
       detached_fraction = prm.get_double("Detached fraction");
       prm.leave_subsection();
       require(initial_viscosity > 0,
@@ -903,6 +1049,10 @@ namespace spatula
               "Continuation/Pseudo step length",
               pseudo_step_length,
               "a length > 0 cells");
+      require(contact_loss_fraction > 0 && contact_loss_fraction < 1,
+              "Continuation/Contact loss fraction",
+              contact_loss_fraction,
+              "a fraction in (0, 1)");
       require(detached_fraction > 0 && detached_fraction < 1,
               "Continuation/Detached fraction",
               detached_fraction,
@@ -924,15 +1074,22 @@ namespace spatula
         "they are. The branch past d is sensitive to round-off (stick/slip "
         "switching in the remaining contact): it was verified with "
         "Solver/Direct solver = UMFPACK (doc/verification.md).");
+      prm.declare_entry("Through",
+                        name(throughs, d.through),
+                        selection(throughs),
+                        "The instability to trace the branch through: the "
+                        "snap-off, or the first limit point of the pull (where "
+                        "a jump may land on a re-attached branch, doc/results.md). "
+                        "Either way the run then goes on as without it.");
       prm.declare_entry("Start before d",
                         text(d.start_before_d),
-                        Double(),
+                        Double(0),
                         "The traced branch starts at the last converged state "
                         "at least this far (nm of pull, >= 0) before d, so that "
                         "it retraces the displacement-controlled path up to d.");
       prm.declare_entry("Arc step",
                         text(d.arc_step),
-                        Double(),
+                        Double(0),
                         "First arc-length step, in nm of pull along the "
                         "tangent (> 0); it grows after easy steps, up to 20 "
                         "times, and is halved after a failure.");
@@ -947,6 +1104,7 @@ namespace spatula
     {
       prm.enter_subsection("Path following");
       enabled        = prm.get_bool("Enabled");
+      through        = value(throughs, prm.get("Through"));
       start_before_d = prm.get_double("Start before d");
       arc_step       = prm.get_double("Arc step");
       max_steps      = prm.get_integer("Maximum steps");
@@ -973,7 +1131,8 @@ namespace spatula
                         Integer(0),
                         "Write solution-NNNNN.vtu (bulk) and pad-NNNNN.vtu "
                         "(contact) every this many converged steps, plus the "
-                        "events; 0 = no VTU output.");
+                        "events b, c, d and e, listed in solution.pvd and pad.pvd "
+                        "(doc/paraview.md); 0 = no VTU output.");
       prm.declare_entry("Checkpoint interval",
                         text(d.checkpoint_interval),
                         Integer(0),
@@ -988,8 +1147,10 @@ namespace spatula
       prm.declare_entry("Timings",
                         text(d.timings),
                         Bool(),
-                        "Print wall times at the end of a run (tests switch "
-                        "this off to compare output).");
+                        "Print what depends on the machine and the build: the "
+                        "wall times at the end of a run, and the version and "
+                        "thread count in the start-up banner (tests switch this "
+                        "off to compare output).");
       prm.leave_subsection();
     }
 
@@ -1045,6 +1206,16 @@ namespace spatula
         " puts Q between mesh vertices; allowed: a number of cells n with "
         "n x Geometry/Pad fraction (" +
         format_number(geometry.pad_fraction) + ") an integer");
+    // Cells that cannot resolve the adhesion's cohesive zone (a few nm)
+    // make no run mean anything (a Length of 1e308 nm would take 1e5 steps
+    // without a force).
+    const double cell = std::max(geometry.length / mesh.cells_along_length,
+                                 geometry.height / mesh.cells_through_height);
+    if (!(cell <= 20. * adhesion.d0))
+      throw InputError("the cells of 'Geometry/Length' / 'Mesh/Cells along length' and "
+                       "'Geometry/Height' / 'Mesh/Cells through height' are " +
+                       format_number(cell) + " nm; allowed: at most 20 'Adhesion/d0' (" +
+                       format_number(20. * adhesion.d0) + " nm), which resolves the cohesive zone");
     if (friction.enabled && !adhesion.enabled)
       throw InputError("entry 'Friction/Enabled' = true needs "
                        "'Adhesion/Enabled' = true (Model EA's sliding threshold "
@@ -1054,9 +1225,11 @@ namespace spatula
                        "'Adhesion/Enabled' = true (the mesh follows the cohesive zone "
                        "of the adhesion); allowed: false");
 
-    std::ostringstream s;
+    std::ostringstream s, p;
     prm.print_parameters(s, ParameterHandler::ShortJSON);
     json = s.str();
+    prm.print_parameters(p, ParameterHandler::ShortPRM);
+    prm_text = p.str();
   }
 
   AllParameters AllParameters::defaults()
@@ -1064,44 +1237,121 @@ namespace spatula
     return read("");
   }
 
+  namespace
+  {
+    /// The scene file's text, without a UTF-8 byte order mark.
+    std::string scene_text(const std::string &filename)
+    {
+      if (std::filesystem::is_directory(filename))
+        throw InputError("the scene file '" + filename +
+                         "' is a directory; allowed: a .prm or .json file");
+      std::ifstream in(filename, std::ios::binary);
+      if (!in)
+        throw InputError("cannot open the scene file '" + filename +
+                         "' (missing or unreadable)");
+      std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (!in.good() && !in.eof())
+        throw InputError("cannot read the scene file '" + filename + "'");
+      if (text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+        text.erase(0, 3);
+      return text;
+    }
+
+    /**
+     * Every value that reads as a number must be a normal double or 0:
+     * deal.II's patterns accept subnormals and numbers that underflow
+     * (1e-310, 1e-400), which its conversion then refuses, and no length or
+     * modulus of a scene is meaningful there.
+     */
+    void require_representable(const ParameterHandler &prm)
+    {
+      std::ostringstream json;
+      prm.print_parameters(json, ParameterHandler::ShortJSON);
+      // Only the numbers are read: strings that are not UTF-8 (a directory
+      // name) must not stop the parser.
+      boost::property_tree::ptree tree;
+      std::istringstream          in(valid_utf8(json.str()));
+      boost::property_tree::read_json(in, tree);
+      const std::function<void(const boost::property_tree::ptree &, const std::string &)> visit =
+        [&](const boost::property_tree::ptree &t, const std::string &path) {
+          for (const auto &[key, child] : t)
+            {
+              const std::string entry = path.empty() ? key : path + "/" + key;
+              if (!child.empty())
+                {
+                  visit(child, entry);
+                  continue;
+                }
+              const std::string value = child.data();
+              char             *end   = nullptr;
+              errno                   = 0;
+              const double x          = std::strtod(value.c_str(), &end);
+              const bool   number     = end != value.c_str() &&
+                                  std::all_of(static_cast<const char *>(end), value.c_str() + value.size(),
+                                              [](unsigned char c) { return std::isspace(c); });
+              if (number && (errno == ERANGE || (x != 0. && std::abs(x) < DBL_MIN)))
+                throw InputError("entry '" + entry + "' has the value '" + value +
+                                 "', which no double represents exactly (it under- or "
+                                 "overflows); allowed: 0 or a magnitude in [2.2e-308, 1.8e308]");
+            }
+        };
+      visit(tree, "");
+    }
+
+    /// Declare every entry, read the scene file (none: the defaults) and
+    /// apply the overrides in order.
+    void load(ParameterHandler               &prm,
+              const std::string              &filename,
+              const std::vector<std::string> &overrides)
+    {
+      AllParameters::declare(prm);
+      if (!filename.empty())
+        {
+          std::istringstream in(scene_text(filename));
+          try
+            {
+              if (std::filesystem::path(filename).extension() == ".json")
+                prm.parse_input_from_json(in, false);
+              else
+                prm.parse_input(in, filename, "", false);
+            }
+          catch (const dealii::ExceptionBase &e)
+            {
+              std::ostringstream info;
+              e.print_info(info);
+              throw InputError(explain_parse_error(info.str(), filename));
+            }
+          catch (const std::exception &e)
+            {
+              throw InputError(filename + ": " + one_line(e.what()));
+            }
+        }
+      for (const auto &o : overrides)
+        set_override(prm, o);
+      require_representable(prm);
+    }
+  } // namespace
+
   AllParameters AllParameters::read(const std::string              &filename,
                                     const std::vector<std::string> &overrides)
   {
     ParameterHandler prm;
-    declare(prm);
-    if (!filename.empty())
-      {
-        std::ifstream in(filename);
-        if (!in)
-          throw InputError("cannot open the scene file '" + filename +
-                           "' (missing or unreadable)");
-        try
-          {
-            prm.parse_input(filename, "", false, true);
-          }
-        catch (const dealii::ExceptionBase &e)
-          {
-            std::ostringstream info;
-            e.print_info(info);
-            throw InputError(explain_parse_error(info.str(), filename));
-          }
-        catch (const std::exception &e)
-          {
-            throw InputError(filename + ": " + one_line(e.what()));
-          }
-      }
-    for (const auto &o : overrides)
-      set_override(prm, o);
-
+    load(prm, filename, overrides);
     AllParameters p;
     p.parse(prm);
     return p;
   }
 
-  void print_parameters(std::ostream &out)
+  void print_parameters(std::ostream                   &out,
+                        const std::string              &filename,
+                        const std::vector<std::string> &overrides,
+                        const std::string              &format)
   {
     ParameterHandler prm;
-    AllParameters::declare(prm);
-    prm.print_parameters(out, ParameterHandler::PRM);
+    load(prm, filename, overrides);
+    // The same checks as a run, so that a listing never shows a scene that
+    // would be refused.
+    AllParameters().parse(prm);
+    prm.print_parameters(out, format == "json" ? ParameterHandler::JSON : ParameterHandler::PRM);
   }
 } // namespace spatula

@@ -145,9 +145,13 @@ namespace spatula
         out.write(r);
         if (r.ubar > turning.ubar)
           turning = r;
+        if (prm.output.verbose && steps % 100 == 0)
+          std::cout << "      path following: arc step " << steps << ", ubar " << r.ubar
+                    << " nm, alpha " << r.alpha << " deg, F_res " << r.F_res << " nN, contact "
+                    << r.contact_length << " nm" << std::endl;
         if (it <= prm.step_control.easy_iterations)
           ds = std::min(ds * prm.step_control.growth_factor, ds_max);
-        if (c.detached)
+        if (c.detached || c.contact_length == 0.)
           {
             end = "detachment";
             break;

@@ -1,5 +1,8 @@
+#include <deal.II/base/multithread_info.h>
+
 #include <spatula/checkpoint.h>
 #include <spatula/continuation.h>
+#include <spatula/file_output.h>
 #include <spatula/interrupt.h>
 #include <spatula/output.h>
 #include <spatula/path_following.h>
@@ -54,11 +57,21 @@ namespace spatula
   {
     if (prm.mesh.adaptive_refinement)
       refinement = std::make_unique<FrontRefinement<dim>>(prm.mesh, adhesion_law);
-    summary.n_dofs = disc.dof_handler.n_dofs();
+    summary.n_dofs       = disc.dof_handler.n_dofs();
+    summary.command_line = prm.command_line;
     nonlinear.residual(state.u, state.residual_raw);
     state.energy.Pi_a   = Pi_a0;
     state.energy.stored = balance.stored_energy(state.u);
     records.push_back(observer.observe(state));
+    // Values in range can still combine to nothing a double holds.
+    if (!std::isfinite(Pi_a0) || !std::isfinite(state.energy.stored) ||
+        !std::isfinite(state.residual_raw.linfty_norm()))
+      throw InputError("the scene's initial state is not finite (Pi_a0 = " +
+                       std::to_string(Pi_a0) + " aJ): 'Adhesion/Hamaker constant' = " +
+                       std::to_string(prm.adhesion.hamaker) + " and 'Adhesion/d0' = " +
+                       std::to_string(prm.adhesion.d0) +
+                       " lie outside what a double represents; allowed: values that give a "
+                       "finite adhesion energy (the reference: 0.1 aJ and 0.4 nm)");
   }
 
   template <int dim>
@@ -75,12 +88,24 @@ namespace spatula
   template <int dim>
   RunSummary PeelingProblem<dim>::run(const bool resume)
   {
-    LoadStepper::State at = start(resume);
-    for (bool resuming = resume; at.stage < load_path.stages().size(); ++at.stage)
+    try
       {
-        if (!run_stage(at, resuming))
-          break;
-        resuming = false;
+        LoadStepper::State at = start(resume);
+        for (bool resuming = resume; at.stage < load_path.stages().size(); ++at.stage)
+          {
+            if (!run_stage(at, resuming))
+              break;
+            resuming = false;
+          }
+        write_event_vtu();
+      }
+    catch (const OutputError &e)
+      {
+        // Everything written before stays whole; the last checkpoint is
+        // kept, so that --resume goes on once the file can be written.
+        summary.status  = "failed";
+        summary.message = e.what();
+        output_failed   = true;
       }
     return finish();
   }
@@ -92,12 +117,15 @@ namespace spatula
     std::filesystem::create_directories(prm.output.directory);
     vtu_writer = std::make_unique<VtuWriter>(prm.output.directory);
     LoadStepper::State at;
-    // Read before history.csv is started anew.
+    // Read before history.csv is started anew; a refused checkpoint is
+    // bad input, told in one line without the banner.
     if (resume)
       {
         Checkpoint c = Checkpoint::read(prm.output.directory + "/checkpoint.bin");
         transfer(c, at);
       }
+    if (prm.output.verbose)
+      print_banner(banner(), prm.output.timings);
     history_writer = std::make_unique<HistoryWriter>(prm.output.directory + "/history.csv");
     summary.Pi_a0  = Pi_a0;
     if (resume)
@@ -119,6 +147,42 @@ namespace spatula
       }
     last_checkpoint = records.size() - 1;
     return at;
+  }
+
+  template <int dim>
+  std::vector<std::pair<std::string, std::string>> PeelingProblem<dim>::banner() const
+  {
+    const auto        &p = prm;
+    std::ostringstream mesh, effects_on, loading, output;
+    mesh << p.mesh.cells_along_length << " x " << p.mesh.cells_through_height << " cells of degree "
+         << p.mesh.polynomial_degree << ", " << p.mesh.pad_quadrature_points
+         << " pad points per face, " << disc.dof_handler.n_dofs() << " dofs"
+         << (p.mesh.adaptive_refinement ?
+               ", refined at the front by " + std::to_string(p.mesh.refinement_levels) + " levels" :
+               "");
+    for (const auto &e : effects.all())
+      effects_on << (effects_on.tellp() > 0 ? ", " : "") << e->name();
+    if (effects.all().empty())
+      effects_on << "none (an elastic strip)";
+    const char *type = p.loading.type == Parameters::LoadingType::I  ? "I" :
+                       p.loading.type == Parameters::LoadingType::II ? "II" :
+                                                                      "III";
+    loading << "Type " << type;
+    if (p.loading.rotation_angle() > 0)
+      loading << ", the shaft rotated by " << p.loading.rotation_angle() << " deg";
+    loading << ", pulled at " << p.loading.pull_angle() << " deg to at most "
+            << p.loading.maximum_displacement << " nm";
+    output << p.output.directory << " (history.csv, summary.json"
+           << (p.output.vtu_interval > 0 ?
+                 ", VTU every " + std::to_string(p.output.vtu_interval) + " steps and at the events" :
+                 "")
+           << ")";
+    std::vector<std::pair<std::string, std::string>> lines = {
+      {"mesh", mesh.str()}, {"effects", effects_on.str()}, {"loading", loading.str()}};
+    if (p.output.timings)
+      lines.emplace_back("threads", std::to_string(MultithreadInfo::n_threads()));
+    lines.emplace_back("output", output.str());
+    return lines;
   }
 
   template <int dim>
@@ -156,13 +220,25 @@ namespace spatula
           candidate = balance.judge(attempt.u);
         const double Pi_a_change = candidate.Pi_a - state.energy.Pi_a;
 
-        switch (stepper.classify(attempt.newton.converged, candidate.released,
-                                 candidate.detached, Pi_a_change, ds, records.back().alpha))
+        const bool leapt = attempt.newton.converged &&
+                           (ends_contact(candidate) ||
+                            attempt.departure > prm.step_control.leap_departure ||
+                            attempt.velocity_ratio * prm.step_control.leap_velocity_drop < 1.);
+        if (debug && attempt.newton.converged)
+          std::cerr << "  step to " << next.parameter() << ": departure " << attempt.departure
+                    << ", velocity ratio " << attempt.velocity_ratio
+                    << ", released " << candidate.released << ", Pi_a change " << Pi_a_change
+                    << ", F " << candidate.F_res << ", contact " << candidate.contact_length
+                    << std::endl;
+        switch (stepper.classify(attempt.newton.converged, candidate.released, leapt,
+                                 Pi_a_change, ds, records.back().alpha))
           {
             case LoadStepper::Verdict::accept:
               accept(attempt, candidate, next, ds, stepper.cuts(), false);
               stepper.accepted(attempt.newton.iterations, Pi_a_change, ds);
               remember_for_path_following();
+              if (peeled_off())
+                return false;
               break;
             case LoadStepper::Verdict::cut:
               ++summary.n_step_cuts;
@@ -171,11 +247,34 @@ namespace spatula
             case LoadStepper::Verdict::instability:
               ++summary.n_step_cuts;
               summary.n_failed_iterations += attempt.newton.iterations;
-              if (!pass_instability(stepper, attempt, candidate, next, ds))
+              if (!pass_instability(stepper, attempt, candidate, ds))
                 return false;
               break;
           }
       }
+    return true;
+  }
+
+  template <int dim>
+  bool PeelingProblem<dim>::ends_contact(const Candidate &c) const
+  {
+    const StepRecord &now = records.back();
+    return now.contact_length > 0. &&
+           (c.contact_length == 0. ||
+            (c.contact_length < now.contact_length &&
+             c.F_res < prm.continuation.contact_loss_fraction * now.F_res));
+  }
+
+  template <int dim>
+  bool PeelingProblem<dim>::peeled_off()
+  {
+    const StepRecord &now = records.back();
+    if (now.contact_length > 0. || records.front().contact_length == 0.)
+      return false;
+    summary.status  = "peeled_off";
+    summary.message = "the last pad point left the contact at ubar = " +
+                      std::to_string(now.ubar) +
+                      " nm in a stable step, without a snap-off: there is no d and no alpha*";
     return true;
   }
 
@@ -205,8 +304,26 @@ namespace spatula
   typename PeelingProblem<dim>::Attempt
   PeelingProblem<dim>::solve_step(const Level &next, const double ds, const bool last_resort)
   {
-    Attempt attempt =
-      nonlinear.solve_from(nonlinear.predict(next, ds), next, 0., nullptr, 0, last_resort);
+    const Vector<double> predicted = nonlinear.predict(next, ds);
+    Attempt attempt = nonlinear.solve_from(predicted, next, 0., nullptr, 0, last_resort);
+    if (attempt.newton.converged)
+      {
+        // How far Newton went from the predictor, against how far the
+        // predictor went: a few per cent on the path (the predictor is
+        // exact to first order), of order one at a kink of the path (the
+        // pad starts to slide as a whole), and more where Newton leapt to
+        // another branch.
+        Vector<double> off = attempt.u, along = predicted;
+        off -= predicted;
+        along -= state.u;
+        attempt.departure = off.l2_norm() / along.l2_norm();
+        // The tangent velocity there, from the factorisation Newton ended
+        // with: it grows without bound towards a limit point, so a step
+        // that passed one lands where it is far smaller.
+        Vector<double> velocity(state.u.size());
+        nonlinear.tangent_velocity(velocity);
+        attempt.velocity_ratio = velocity.l2_norm() / state.velocity.l2_norm();
+      }
     if (!attempt.newton.converged || !refinement ||
         ++steps_since_check < prm.mesh.refinement_interval)
       return attempt;
@@ -243,13 +360,13 @@ namespace spatula
   bool PeelingProblem<dim>::pass_instability(LoadStepper &stepper,
                                              Attempt      attempt,
                                              Candidate    candidate,
-                                             const Level &next,
                                              const double ds)
   {
     Jump jump;
     jump.ubar     = state.level.ubar;
     jump.theta_sh = state.level.theta;
     nonlinear.factorize_tangent(state.u, state.level);
+    unstable_mode.reinit(0);
     jump.eigenvalue_ratio = nonlinear.smallest_eigenvalue(&unstable_mode) / initial_eigenvalue;
     if (debug)
       std::cerr << "  instability after " << state.level.parameter() << ", eigenvalue ratio "
@@ -259,73 +376,73 @@ namespace spatula
 
     const ConvergedState<dim> before         = state;
     const StepRecord          at_instability = records.back();
-    // Continuation runs at a load a jump step past the instability (d itself
-    // is bracketed by the failed steps): the larger overshoot drives the
-    // strip away from the limit point faster.
-    Level target = next;
-    if (!attempt.newton.converged)
+    // Where the strip lands is where the damped flow takes it, also when
+    // Newton converged across the instability: it may have converged onto
+    // another branch. Continuation runs at a load a jump step past the
+    // instability (d itself is bracketed by the failed steps): the larger
+    // overshoot drives the strip away from the limit point faster.
+    const double remaining = load_path.end_of(state.level.stage) - state.level.parameter();
+    const Level  target =
+      load_path.advanced(state.level, std::min(std::max(ds, stepper.jump_size()), remaining));
+    PseudoTransientContinuation<dim> continuation(prm, nonlinear, balance, state);
+    Attempt                          passed;
+    const unsigned int               continued = summary.n_continuation_iterations;
+    if (!prm.continuation.enabled ||
+        !continuation.pass(target, unstable_mode, jump, passed, candidate,
+                           summary.n_continuation_iterations))
       {
-        const double remaining = load_path.end_of(state.level.stage) - state.level.parameter();
-        target = load_path.advanced(state.level,
-                                    std::min(std::max(ds, stepper.jump_size()), remaining));
-        PseudoTransientContinuation<dim> continuation(prm, nonlinear, balance, state);
-        Attempt                          passed;
-        if (!prm.continuation.enabled ||
-            !continuation.pass(target, unstable_mode, jump, passed, candidate,
-                               summary.n_continuation_iterations))
+        state = before;
+        if (interrupt::requested)
           {
-            state = before;
-            if (interrupt::requested)
-              {
-                // Stopped in the continuation: the run ends before this
-                // step, which a resumed run takes again.
-                stepper.undo_failure();
-                --summary.n_step_cuts;
-                return true;
-              }
-            summary.status  = "failed";
-            summary.message = std::string("Newton failed at the smallest step at ") +
-                              (state.level.stage == LoadPath<dim>::Stage::rotate ? "theta_sh = " :
-                                                                                  "ubar = ") +
-                              std::to_string(state.level.parameter()) +
-                              (prm.continuation.enabled ?
-                                 " and continuation could not pass it" :
-                                 " and Continuation/Enabled = false") +
-                              "; " + diagnose(attempt, ds);
-            return false;
+            // Stopped in the continuation: the run ends before this step,
+            // which a resumed run takes again, counting it anew.
+            stepper.undo_failure();
+            --summary.n_step_cuts;
+            summary.n_failed_iterations -= attempt.newton.iterations;
+            summary.n_continuation_iterations = continued;
+            return true;
           }
-        attempt = std::move(passed);
+        summary.status  = "failed";
+        summary.message = std::string(attempt.newton.converged ?
+                                        "a step leapt off the path at the smallest size at " :
+                                        "Newton failed at the smallest step at ") +
+                          (state.level.stage == LoadPath<dim>::Stage::rotate ? "theta_sh = " :
+                                                                              "ubar = ") +
+                          std::to_string(state.level.parameter()) +
+                          (prm.continuation.enabled ? " and continuation could not pass it" :
+                                                      " and Continuation/Enabled = false") +
+                          "; " + diagnose(attempt, ds);
+        return false;
       }
+    attempt = std::move(passed);
     // The snap-off: go back and bracket d with the smallest steps.
-    if (candidate.detached && stepper.bracket_snap_off())
+    jump.ends_contact = ends_contact(candidate);
+    if (jump.ends_contact && stepper.bracket_snap_off())
       {
         state = before;
         return true;
       }
     // Once traced, the tangent Newton left factorised is gone.
-    if (candidate.detached && prm.path_following.enabled && trace_branch(before.level.ubar))
+    using Through   = Parameters::PathFollowing::Through;
+    const auto &pf  = prm.path_following;
+    const bool trace = pf.enabled && !traced &&
+                       (pf.through == Through::snap_off ? jump.ends_contact : jump.limit_point());
+    if (trace && trace_branch(before.level.ubar))
       attempt.newton.jacobian_setups = 0;
     // The last attached state goes to ParaView too, before it is left.
     const unsigned int vtu = prm.output.vtu_interval;
-    if (candidate.detached && vtu > 0 && at_instability.step % vtu != 0)
+    if (jump.ends_contact && vtu > 0 && at_instability.step % vtu != 0)
       write_vtu(at_instability, before);
     accept(attempt, candidate, target, target.parameter() - before.level.parameter(),
            stepper.cuts(), true);
-    if (candidate.detached && vtu > 0 && records.back().step % vtu != 0)
+    if (jump.ends_contact && vtu > 0 && records.back().step % vtu != 0)
       write_vtu(records.back(), state);
-
-    jump.detached        = candidate.detached;
-    jump.energy_released = attempt.newton.converged && jump.pseudo_steps == 0 ?
-                             candidate.released :
-                             state.energy.W_visc - before.energy.W_visc;
-    jump.adhesion_energy_change = records.back().Pi_a - at_instability.Pi_a;
-    summary.jumps.push_back(jump);
-    if (prm.output.verbose)
-      print_jump(jump);
-    if (jump.detached)
+    record_jump(jump, at_instability, state.energy.W_visc - before.energy.W_visc);
+    if (jump.ends_contact)
       {
         summary.events.snapped_off(at_instability, records.back(), jump.eigenvalue_ratio,
-                                   stepper.alpha_star_change(ds, at_instability.alpha));
+                                   stepper.alpha_star_change(ds, at_instability.alpha),
+                                   summary.jumps.size() - 1);
         return false;
       }
     stepper.restart();
@@ -333,17 +450,37 @@ namespace spatula
   }
 
   template <int dim>
+  void PeelingProblem<dim>::record_jump(Jump &jump, const StepRecord &before, const double released)
+  {
+    const auto side = [&](const StepRecord &r) {
+      return Jump::Side{r.alpha, r.F_res, r.contact_length, r.Pi_a / Pi_a0};
+    };
+    jump.energy_released        = released;
+    jump.adhesion_energy_change = records.back().Pi_a - before.Pi_a;
+    jump.before                 = side(before);
+    jump.after                  = side(records.back());
+    jump.kind = jump.limit_point() ? Jump::Kind::limit_point :
+                std::abs(released) > prm.step_control.jump_energy * std::abs(Pi_a0) ?
+                                     Jump::Kind::jump :
+                                     Jump::Kind::solver_failure;
+    summary.jumps.push_back(jump);
+    if (prm.output.verbose)
+      print_jump(jump);
+  }
+
+  template <int dim>
   bool PeelingProblem<dim>::trace_branch(const double ubar_d)
   {
     if (state.level.stage == LoadPath<dim>::Stage::rotate || recent.empty())
       {
-        std::cout << "note: Path following traces a snap-off in the pull only\n";
+        std::cout << "note: Path following traces an instability of the pull only\n";
         return false;
       }
     const ConvergedState<dim> passed = state;
     HistoryWriter             out(prm.output.directory + "/branch.csv");
     ArcLengthTracer<dim>(prm, nonlinear, balance, observer, state).trace(recent.front(), ubar_d, out);
-    state = passed;
+    state  = passed;
+    traced = true;
     return true;
   }
 
@@ -360,6 +497,9 @@ namespace spatula
     if (attempt.newton.jacobian_setups == 0)
       nonlinear.factorize_tangent(attempt.u, next);
     nonlinear.tangent_velocity(state.velocity);
+    const bool vtu = prm.output.vtu_interval > 0;
+    if (vtu)
+      event_states.previous = state;
     balance.advance(state, attempt.u, next, c, jump);
 
     TimerOutput::Scope t(timer, "observables and output");
@@ -374,16 +514,47 @@ namespace spatula
     summary.n_newton_iterations += attempt.newton.iterations;
     history_writer->write(r);
     if (prm.output.verbose)
-      print_step(r, state.level.stage == LoadPath<dim>::Stage::rotate);
-    if (prm.output.vtu_interval > 0 && r.step % prm.output.vtu_interval == 0)
+      print_step(r, state.level.stage == LoadPath<dim>::Stage::rotate, Pi_a0);
+    if (!vtu)
+      return;
+    if (r.step % prm.output.vtu_interval == 0)
       write_vtu(r, state);
+    // b is known a step after it, c only at the end: their states are kept.
+    const auto &ev = summary.events;
+    if (ev.c && ev.c->step == r.step)
+      event_states.c = state;
+    if (ev.first_alpha_maximum && ev.first_alpha_maximum->step + 1 == r.step &&
+        !event_states.b_alpha)
+      event_states.b_alpha = event_states.previous;
+    if (ev.adhesion_leaves && ev.adhesion_leaves->step == r.step && !event_states.b_leaves)
+      event_states.b_leaves = state;
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::write_event_vtu()
+  {
+    const auto        &ev       = summary.events;
+    const unsigned int interval = prm.output.vtu_interval;
+    if (interval == 0 || !ev.b || !ev.c)
+      return;
+    const auto &b = ev.first_alpha_maximum && ev.b->step == ev.first_alpha_maximum->step ?
+                      event_states.b_alpha :
+                      event_states.b_leaves;
+    if (b && ev.b->step % interval != 0)
+      write_vtu(*ev.b, *b);
+    if (event_states.c && ev.c->step % interval != 0)
+      write_vtu(*ev.c, *event_states.c);
   }
 
   template <int dim>
   void PeelingProblem<dim>::write_vtu(const StepRecord &r, const ConvergedState<dim> &s) const
   {
     TimerOutput::Scope t(timer, "observables and output");
-    vtu_writer->write(r.step, r.ubar, disc, material, s.u, observer.pad_field(s));
+    // The load parameter of ParaView: ubar in the pull; in the rotation of
+    // Types II and III theta_sh - (the shaft angle), so that it rises
+    // through the whole run.
+    const double time = r.ubar + r.theta_sh - prm.loading.rotation_angle();
+    vtu_writer->write(r.step, time, disc, material, s.u, observer.pad_field(s));
   }
 
   template <int dim>
@@ -417,7 +588,7 @@ namespace spatula
     summary.wall_time =
       earlier_wall_time +
       std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
-    if (summary.status != "interrupted")
+    if (summary.status != "interrupted" && !output_failed)
       std::filesystem::remove(prm.output.directory + "/checkpoint.bin");
 
     summary.records = records;
@@ -432,14 +603,50 @@ namespace spatula
         error = std::max(error, std::abs(r.energy_balance_residual(records.front())));
       }
     summary.energy_balance_error = W_max > 0 ? error / W_max : 0.;
+    find_evidence();
     const auto calls = timer.get_summary_data(TimerOutput::n_calls);
     summary.timings.clear();
     for (const auto &[section, seconds] : timer.get_summary_data(TimerOutput::total_wall_time))
       summary.timings.push_back({section, seconds, static_cast<unsigned int>(calls.at(section))});
-    write_summary(prm.output.directory + "/summary.json", summary, prm.json);
+    try
+      {
+        write_summary(prm.output.directory + "/summary.json", summary, prm.json);
+      }
+    catch (const OutputError &e)
+      {
+        summary.message += std::string(summary.message.empty() ? "" : "; ") + e.what() +
+                           " (no summary.json)";
+        summary.status = "failed";
+      }
     if (prm.output.verbose)
       print_summary(summary, prm.output.timings, prm.output.directory);
     return summary;
+  }
+
+  template <int dim>
+  void PeelingProblem<dim>::find_evidence()
+  {
+    const auto &ev = summary.events;
+    auto       &e  = summary.evidence;
+    if (ev.c)
+      for (const auto &r : records)
+        if (r.step > ev.c->step && (!ev.d || r.step <= ev.d->step) && !r.jump &&
+            r.alpha > e.alpha_max_after_c)
+          {
+            e.alpha_max_after_c = r.alpha;
+            e.ubar_of_alpha_max = r.ubar;
+          }
+    if (!ev.d)
+      return;
+    // uPx over the last nm of the pull before d.
+    const StepRecord *from = &*ev.d;
+    for (const auto &r : records)
+      if (r.step < ev.d->step && r.ubar >= ev.d->ubar - 1. && r.ubar < from->ubar &&
+          r.theta_sh == ev.d->theta_sh)
+        from = &r;
+    if (from != &*ev.d)
+      e.uPx_rate_at_d = (ev.d->uPx - from->uPx) / (ev.d->ubar - from->ubar);
+    e.pad_slides_at_d = ev.d->slip_fraction > 0.999 && e.uPx_rate_at_d > 0.05;
   }
 
   template class PeelingProblem<2>;

@@ -31,25 +31,53 @@ add_test(NAME spatula/fuzz
 add_test(NAME spatula/path_following
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/path_following.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})
 
+# Write failures, damaged checkpoints, early signals, busy directories.
+add_test(NAME spatula/faults
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})
+
+# The VTU/PVD files in real ParaView (pvbatch), and scripts/paraview_view.py;
+# skipped where ParaView is not installed.
+add_test(NAME spatula/paraview
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/paraview.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})
+set_tests_properties(spatula/paraview PROPERTIES SKIP_RETURN_CODE 77)
+
+# Every selection's documented values are the ones it accepts.
+add_test(NAME spatula/documented_values
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/documented_values.py $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})
+
 # Every scene shipped in parameters/ is valid and runs.
 add_test(NAME spatula/shipped_scenes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_scenes.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})
 
 # Without timings from an earlier run (a clean clone), ctest -j2 would start
 # the longest tests last; these are their measured seconds.
-set_tests_properties(tests/hard_peeling.release PROPERTIES COST 180)
-set_tests_properties(tests/hard_material.release PROPERTIES COST 355)
-set_tests_properties(tests/hard_friction.release PROPERTIES COST 190)
-set_tests_properties(tests/loading_types.release PROPERTIES COST 42)
-set_tests_properties(spatula/study_pipeline PROPERTIES COST 110)
-set_tests_properties(spatula/path_following PROPERTIES COST 160)
-set_tests_properties(tests/penalty.release PROPERTIES COST 82)
-set_tests_properties(tests/direct_solvers.release PROPERTIES COST 174)
-set_tests_properties(tests/adaptive_refinement.release PROPERTIES COST 74)
-set_tests_properties(spatula/resume PROPERTIES COST 57)
-set_tests_properties(spatula/fuzz PROPERTIES COST 117)
+set_tests_properties(tests/hard_peeling.release PROPERTIES COST 236)
+set_tests_properties(tests/hard_material.release PROPERTIES COST 398)
+set_tests_properties(tests/hard_friction.release PROPERTIES COST 235)
+set_tests_properties(tests/loading_types.release PROPERTIES COST 100)
+set_tests_properties(spatula/study_pipeline PROPERTIES COST 131)
+set_tests_properties(spatula/path_following PROPERTIES COST 58)
+set_tests_properties(tests/penalty.release PROPERTIES COST 138)
+set_tests_properties(tests/direct_solvers.release PROPERTIES COST 181)
+set_tests_properties(tests/adaptive_refinement.release PROPERTIES COST 86)
+set_tests_properties(spatula/resume PROPERTIES COST 78)
+set_tests_properties(spatula/fuzz PROPERTIES COST 77)
+set_tests_properties(tests/snap_off.release PROPERTIES COST 97)
+set_tests_properties(tests/continuation.release PROPERTIES COST 71)
+set_tests_properties(tests/hard_geometry.release PROPERTIES COST 81)
 
 # ctest -j2 runs two tests at once; OpenBLAS threads would then fight over
 # the two cores (one factorisation 7 x slower, doc/performance.md).
 get_property(spatula_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${spatula_tests} PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+
+# `ctest -L quick`: the laws, the tangent, the command line and the faults,
+# about 2.5 minutes on one core once the test programs are built (the
+# seconds each took in ctest -j2 on the 2-core machine: 0.3-42 s).
+set_tests_properties(
+  tests/neo_hookean.release tests/adhesion_law.release tests/friction_law.release
+  tests/energy_ledger.release tests/jacobian.release tests/initial_state.release
+  tests/short_run.release tests/kendall.release
+  spatula/bad_input spatula/faults spatula/failure_report spatula/interrupt
+  spatula/shipped_scenes spatula/documented_values
+  PROPERTIES LABELS quick)

@@ -49,11 +49,11 @@ expect "Height <= 0" "'Geometry/Height'.*allowed: a thickness > 0" -- height.prm
 scene type.prm "subsection Geometry
   set Height = ten
 end"
-expect "wrong type" "type.prm:5: entry 'Geometry/Height' has the value 'ten'; allowed: a floating point number" -- type.prm
+expect "wrong type" "type.prm:5: entry 'Geometry/Height' has the value 'ten'; allowed: a number in \[0, inf\]" -- type.prm
 scene pad.prm "subsection Geometry
   set Pad fraction = 1.5
 end"
-expect "Pad fraction > 1" "'Geometry/Pad fraction'.*allowed: a fraction in \(0, 1\]" -- pad.prm
+expect "Pad fraction > 1" "'Geometry/Pad fraction' has the value '1.5'; allowed: a number in \[0, 1\]" -- pad.prm
 scene pad0.prm "subsection Geometry
   set Pad fraction = 0
 end"
@@ -61,11 +61,11 @@ expect "Pad fraction = 0" "'Geometry/Pad fraction'.*allowed: a fraction in \(0, 
 scene angle.prm "subsection Loading
   set Peeling angle = 190
 end"
-expect "Peeling angle > 180" "'Loading/Peeling angle'.*allowed: an angle in \[0, 180\]" -- angle.prm
+expect "Peeling angle > 180" "'Loading/Peeling angle' has the value '190'; allowed: a number in \[0, 180\]" -- angle.prm
 scene negative_angle.prm "subsection Loading
   set Peeling angle = -5
 end"
-expect "Peeling angle < 0" "'Loading/Peeling angle'.*allowed: an angle in \[0, 180\]" -- negative_angle.prm
+expect "Peeling angle < 0" "'Loading/Peeling angle' has the value '-5'; allowed: a number in \[0, 180\]" -- negative_angle.prm
 scene cells.prm "subsection Mesh
   set Cells through height = 0
 end"
@@ -84,18 +84,43 @@ end"
 expect "friction without adhesion" "'Friction/Enabled' = true needs 'Adhesion/Enabled' = true" -- friction.prm
 scene empty.prm ""
 expect "--set unknown entry" "no entry 'Geometry/Heigth'" -- --set "Geometry/Heigth=1" empty.prm
-expect "--set bad value" "'Friction/s_cut'.*allowed: a value in \[0, 1\]" -- --set "Friction/s_cut=2" empty.prm
+expect "--set bad value" "'Friction/s_cut' has the value '2'; allowed: a number in \[0, 1\]" -- --set "Friction/s_cut=2" empty.prm
 expect "unknown direct solver" "'Solver/Direct solver' has the value 'PARDISO'; allowed: one of auto, MUMPS, UMFPACK, KLU" -- --set "Solver/Direct solver=PARDISO" empty.prm
 expect "--set without =" "expected \"Subsection/Entry=value\"" -- --set "Geometry/Height" empty.prm
 expect "no scene" "no scene file given" --
 expect "adaptivity without adhesion" "'Mesh/Adaptive refinement' = true needs 'Adhesion/Enabled' = true" -- --set "Mesh/Adaptive refinement=true" --set "Friction/Enabled=false" --set "Adhesion/Enabled=false" empty.prm
 expect "refinement band of zero" "'Mesh/Refinement band' = 0; allowed: a width in nm > 0" -- --set "Mesh/Refinement band=0" empty.prm
 expect "negative bulk threshold" "'Mesh/Bulk refinement threshold'.*allowed" -- --set "Mesh/Bulk refinement threshold=-1" empty.prm
-expect "cut-off smoothing too wide" "'Friction/Cut-off smoothing' = 0.5 is out of range; allowed: a width in \[0, 0.1\] nm" -- --set "Friction/Cut-off smoothing=0.5" empty.prm
-expect "minimum stick width negative" "'Friction/Minimum stick width' = -0.001 is out of range; allowed: a width in \[0, 0.01\] nm" -- --set "Friction/Minimum stick width=-0.001" empty.prm
-expect "minimum stick width too wide" "'Friction/Minimum stick width' = 0.1 is out of range; allowed: a width in \[0, 0.01\] nm" -- --set "Friction/Minimum stick width=0.1" empty.prm
+expect "cut-off smoothing too wide" "'Friction/Cut-off smoothing' has the value '0.5'; allowed: a number in \[0, 0.1\]" -- --set "Friction/Cut-off smoothing=0.5" empty.prm
+expect "minimum stick width negative" "'Friction/Minimum stick width' has the value '-0.001'; allowed: a number in \[0, 0.01\]" -- --set "Friction/Minimum stick width=-0.001" empty.prm
+expect "minimum stick width too wide" "'Friction/Minimum stick width' has the value '0.1'; allowed: a number in \[0, 0.01\]" -- --set "Friction/Minimum stick width=0.1" empty.prm
 expect "refinement levels out of range" "'Mesh/Refinement levels'.*allowed" -- --set "Mesh/Refinement levels=0" empty.prm
 touch "$work/afile"
 expect "unwritable output directory" "'Output/Directory' = 'afile/out' cannot be written \(Not a directory\); allowed: a directory that can be created and written" -- --set "Output/Directory=afile/out" empty.prm
+
+# A misspelt or wrong-case name gets the nearest ones.
+expect "wrong case" "there is no entry 'geometry/height'; did you mean 'Geometry/Height'" -- --set "geometry/height=5" empty.prm
+scene misspelt.prm "subsection Loading
+  set Peeling angel = 30
+end"
+expect "misspelt entry in a file" "there is no entry 'Loading/Peeling angel'; did you mean 'Loading/Peeling angle'" -- misspelt.prm
+
+# Numbers no double holds, in --set and in a file.
+expect "subnormal in --set" "'Geometry/Height' has the value '1e-310', which no double represents exactly.*allowed: 0 or a magnitude in" -- --set "Geometry/Height=1e-310" empty.prm
+expect "normal but below the smallest normal" "'Geometry/Height' has the value '1e-308'" -- --set "Geometry/Height=1e-308" empty.prm
+scene underflow.prm "subsection Material
+  set Young's modulus = 1e-400
+end"
+expect "underflow in a file" "'Material/Young's modulus' has the value '1e-400'" -- underflow.prm
+expect "in-range values, infinite adhesion energy" "initial state is not finite.*'Adhesion/Hamaker constant'" -- --set "Adhesion/Hamaker constant=1e308" empty.prm
+expect "in-range values, d0 beyond a double" "initial state is not finite.*'Adhesion/d0'" -- --set "Adhesion/d0=1e308" empty.prm
+expect "cells that resolve nothing" "cells of 'Geometry/Length'.*allowed: at most 20 'Adhesion/d0'" -- --set "Geometry/Length=1e308" empty.prm
+mkdir "$work/adir.prm"
+expect "a directory as the scene" "the scene file 'adir.prm' is a directory" -- adir.prm
+expect "--threads beyond any integer" "threads '99999999999999999999'; allowed: an integer in \[1, 1024\]" -- --threads 99999999999999999999 empty.prm
+expect "--threads that would wrap" "threads '4294967296'; allowed: an integer in \[1, 1024\]" -- --threads 4294967296 empty.prm
+expect "a newline in a value" "'Loading/Type' has the value 'I\\\\nII'" -- --set "Loading/Type=I
+II" empty.prm
+expect "binary garbage in a value" "'Loading/Type' has the value '\\\\x01\\\\xff'" -- --set "$(printf 'Loading/Type=\001\377')" empty.prm
 
 exit $failures

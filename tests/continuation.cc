@@ -24,7 +24,7 @@ int main()
       unsigned int               intermediate = 0;
       bool                       recorded     = true;
       for (const auto &j : s.jumps)
-        if (j.limit_point() && !j.detached)
+        if (j.limit_point() && !j.ends_contact)
           {
             ++intermediate;
             recorded = recorded && j.energy_released > 0. && j.ubar > 0. &&
@@ -35,7 +35,7 @@ int main()
                        ": an intermediate jump is passed and recorded (energy released, "
                        "viscous work within 25 % of it)",
                      testing::values(intermediate));
-      testing::check(s.status == "detached" && s.events.d && s.jumps.back().detached,
+      testing::check(s.status == "detached" && s.events.d && s.jumps.back().ends_contact,
                      "viscosity " + viscosity + ": the run goes on to the final snap-off",
                      s.status);
       alpha[run++] = s.events.alpha_star;

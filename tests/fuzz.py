@@ -56,7 +56,11 @@ SMALL = {
 REPLACEMENTS = ["0", "-1", "-0.5", "1", "2", "3", "0.999", "1e-12", "1e300", "-1e300", "nan",
                 "inf", "-inf", "", "abc", "1,2", "2 3", "1e", "0x10", "true", "false", "I",
                 "II", "III", "IV", "midpoint", "grip", "99999999999999999999", "180", "181",
-                "-5", "1e-300", "5.", ".5", "+3", "%", "\"", "newton", "picard"]
+                "-5", "1e-300", "5.", ".5", "+3", "%", "\"", "newton", "picard",
+                # subnormal, underflowing and overflowing numbers
+                "1e-310", "5e-324", "2e-308", "-1e-320", "1e-400", "1e999", "-1e999",
+                # bytes that are not UTF-8 (written as such, see main)
+                "\udcff\udcfe", "1\udcc0", "\udce9t\udce9"]
 
 
 def base_scene(spatula):
@@ -156,7 +160,7 @@ def check(case_dir, status, stderr):
     if len(found["summary.json"]) != 1:
         return "exit status %d without one summary.json" % status
     summary = json.load(open(found["summary.json"][0]))
-    expected = {0: ("detached", "max_displacement_reached"), 1: ("failed",),
+    expected = {0: ("detached", "peeled_off", "max_displacement_reached"), 1: ("failed",),
                 3: ("interrupted",)}[status]
     if summary["status"] not in expected:
         return "exit status %d with status %s" % (status, summary["status"])
@@ -196,11 +200,12 @@ def main():
                 kinds.append(kind)
             case_dir = os.path.join(work, "case%03d" % case)
             os.makedirs(case_dir)
-            with open(os.path.join(case_dir, "scene.prm"), "w") as f:
+            with open(os.path.join(case_dir, "scene.prm"), "w", encoding="utf-8",
+                      errors="surrogateescape") as f:
                 f.write("\n".join(lines) + "\n")
             process = subprocess.Popen([spatula, "--threads", "1", "scene.prm"], cwd=case_dir,
                                        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                                       text=True, env=env)
+                                       text=True, errors="replace", env=env)
             try:
                 _, stderr = process.communicate(timeout=TIME_LIMIT)
             except subprocess.TimeoutExpired:
@@ -217,7 +222,8 @@ def main():
             if problem:
                 failures.append((case, kinds, problem))
                 print("FAILED case %d (%s): %s" % (case, ", ".join(kinds), problem))
-                with open(os.path.join(case_dir, "scene.prm"), "w") as f:
+                with open(os.path.join(case_dir, "scene.prm"), "w", encoding="utf-8",
+                          errors="surrogateescape") as f:
                     f.write("\n".join(lines) + "\n")
                 if args.keep:
                     shutil.copytree(case_dir, os.path.join(args.keep, "case%03d" % case))

@@ -34,6 +34,7 @@ a, b = (json.load(open(f)) for f in sys.argv[1:])
 for s in (a, b):
     s.pop("wall_time_s")
     s.pop("timings")
+    s.pop("program")
     s["parameters"].pop("Output")
 assert a["status"] == "max_displacement_reached" or a["alpha_star_deg"] is not None
 diff = [k for k in a if a[k] != b.get(k)]
@@ -78,6 +79,25 @@ status=$?
   { cat "$work/empty.txt"; fail "--resume without a checkpoint: one line and exit status 2 (got $status)"; }
 [ ! -e "$work/empty/history.csv" ] || fail "--resume without a checkpoint started history.csv"
 echo "OK     --resume without a checkpoint is refused in one line"
+
+# Stopped in the middle of a continuation (the snap-off): the resumed run
+# takes that step again, and counts its iterations once.
+"$spatula" "${scene[@]}" --set "Output/Directory=$work/midjump" "$top/parameters/default.prm" \
+  > "$work/midjump.txt" 2>&1 &
+pid=$!
+for _ in $(seq 6000); do
+  grep -q "continuation towards" "$work/midjump.txt" 2>/dev/null && break
+  sleep 0.02
+done
+kill -INT $pid
+wait $pid
+status=$?
+grep -q "continuation towards" "$work/midjump.txt" && [ $status -eq 3 ] ||
+  { tail -3 "$work/midjump.txt"; fail "SIGINT in a continuation: exit status 3 (got $status)"; }
+run midjump --resume > "$work/midjump-resumed.txt" 2>&1 ||
+  { cat "$work/midjump-resumed.txt"; fail "resuming the run stopped in a continuation"; }
+same midjump
+echo "OK     stopped with SIGINT in a continuation and resumed: the same history.csv and summary.json, counters included"
 
 # With adaptive refinement, the first 30 nm: the mesh changes during the run.
 scene+=(--set "Mesh/Adaptive refinement=true" --set "Mesh/Refinement levels=1"

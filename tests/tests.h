@@ -36,7 +36,8 @@ namespace testing
   inline spatula::AllParameters scene(const std::string              &directory,
                                       const std::vector<std::string> &overrides)
   {
-    std::vector<std::string> all = {"Output/Verbose=false", "Output/Directory=" + directory};
+    std::vector<std::string> all = {"Output/Verbose=false", "Output/VTU interval=0",
+                                    "Output/Directory=" + directory};
     all.insert(all.end(), overrides.begin(), overrides.end());
     return spatula::AllParameters::read("", all);
   }

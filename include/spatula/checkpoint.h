@@ -2,6 +2,7 @@
 #define spatula_checkpoint_h
 
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <type_traits>
@@ -22,6 +23,8 @@ namespace spatula
    * holds once, in a function of a Checkpoint&, and the same list writes and
    * reads it, so the two cannot drift apart. The bytes are those of this
    * build on this machine; a checkpoint is for resuming, not for archiving.
+   * The file holds its length and a CRC-32 of its contents: a damaged one is
+   * refused before anything of it is used.
    */
   class Checkpoint
   {
@@ -62,7 +65,10 @@ namespace spatula
       std::size_t n = v.size();
       transfer(n);
       if (reading)
-        v.resize(n);
+        {
+          require_bytes(n, std::is_trivially_copyable_v<T> ? sizeof(T) : 1);
+          v.resize(n);
+        }
       if constexpr (std::is_trivially_copyable_v<T>)
         bytes(v.data(), n * sizeof(T));
       else
@@ -72,6 +78,9 @@ namespace spatula
 
   private:
     void bytes(void *data, std::size_t n);
+    /// InputError unless n items of `size` bytes are left to read.
+    void require_bytes(const std::size_t n, const std::size_t size) const;
+    static std::uint32_t crc(const std::string &bytes);
 
     std::string buffer;
     std::size_t position = 0;

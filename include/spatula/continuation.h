@@ -40,6 +40,13 @@ namespace spatula
      * rest; false if it did not within the allowed pseudo steps or a
      * signal asked to stop, with the state moved along the way (the caller
      * goes back). The Newton iterations spent are added to `iterations`.
+     *
+     * Where it lands is where the flow comes to rest: Newton is tried once
+     * the strip is at rest, every 20 pseudo steps, and at every one once no
+     * pad point is in contact, but its solution is taken only within a
+     * stride of the flow, so that Newton does not pick another equilibrium
+     * than the one the flow reaches. No threshold on Pi_a or the force
+     * stops it earlier.
      */
     bool pass(const Level                  &next,
               const dealii::Vector<double> &unstable_mode,

@@ -18,7 +18,7 @@ namespace spatula
   /**
    * The energies of states and what a step does to the books (model.md §6):
    * stored energy, Pi_a, the judgement of a converged attempt against the
-   * converged state (the energy it releases, whether it is detached), and
+   * converged state (the energy it releases, its force and contact), and
    * the move of the converged state to an accepted one, which is the only
    * place where the effects' histories are committed.
    */
@@ -36,7 +36,11 @@ namespace spatula
       /// External work minus stored energy change and friction dissipation.
       double                 released = 0.;
       double                 Pi_a     = 0.;
+      /// |Pi_a| below Continuation/Detached fraction of |Pi_a0|.
       bool                   detached = false;
+      /// The force of the grip, nN, and the contact length, nm.
+      double                 F_res          = 0.;
+      double                 contact_length = 0.;
     };
 
     EnergyBalance(const AllParameters       &prm,

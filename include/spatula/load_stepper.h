@@ -66,12 +66,13 @@ namespace spatula
 
     /**
      * Classify the attempt of a step of size ds: converged or not, what it
-     * released, whether it landed detached and how far Pi_a moved. A step
-     * that is not accepted is recorded as a failure with alpha before it.
+     * released, whether it lost the load-bearing contact and how far Pi_a
+     * moved. A step that is not accepted is recorded as a failure with
+     * alpha before it.
      */
     Verdict classify(const bool   converged,
                      const double released,
-                     const bool   detached,
+                     const bool   lost_contact,
                      const double Pi_a_change,
                      const double ds,
                      const double alpha_before);

@@ -41,6 +41,11 @@ namespace spatula
     {
       dealii::Vector<double> u;
       NewtonSolver::Result   newton;
+      /// |u - predictor| / |predictor - converged state| (l2), where the
+      /// caller measured it (0 otherwise).
+      double                 departure = 0.;
+      /// |du/ds| there / |du/ds| at the converged state (1 if not measured).
+      double                 velocity_ratio = 1.;
     };
 
     NonlinearProblem(const AllParameters        &prm,
@@ -83,8 +88,13 @@ namespace spatula
     /// rhs <- K^{-1} rhs with the factorised tangent, constraints distributed.
     void solve_tangent(dealii::Vector<double> &rhs, const bool refine) const;
     /// Inverse iteration with the factorised tangent: the eigenvalue of
-    /// smallest magnitude and, if asked, its mode.
-    double smallest_eigenvalue(dealii::Vector<double> *mode = nullptr) const;
+    /// smallest magnitude and, if asked, its mode. Started from `mode` if
+    /// it holds one of the right size (to track it along the path), else
+    /// from a fixed random vector; at most `iterations` steps, to a
+    /// relative change of `tolerance`.
+    double smallest_eigenvalue(dealii::Vector<double> *mode       = nullptr,
+                               const unsigned int      iterations = 100,
+                               const double            tolerance  = 1e-8) const;
     /// -C^T K g and g of the last factorised tangent.
     const dealii::Vector<double> &load_term() const
     {
@@ -102,7 +112,7 @@ namespace spatula
     /**
      * Newton from `start` to the equilibrium at `next`. With viscosity > 0
      * the problem is the viscous one of continuation, R(u) + c D (u - ref)
-     * = 0 (D from set_uniform_viscosity()). With active_set, a failed solve
+     * = 0 (D from set_damping()). With active_set, a failed solve
      * is tried again with the stick/slip branches held.
      */
     Attempt solve_from(dealii::Vector<double>        start,
@@ -118,10 +128,12 @@ namespace spatula
     bool settle_branches(dealii::Vector<double>                              &v,
                          const std::function<bool(dealii::Vector<double> &)> &solve_held);
 
-    /// The damping of continuation: Young's modulus on every free dof (the
+    /// The damping M of continuation's flow (Continuation/Damping), times
+    /// Young's modulus: the lumped mass matrix scaled to 1 on an interior
+    /// node of the coarse mesh of degree 1, or 1 on every free dof. (The
     /// stiffness diagonal would make penalty-stiff sticking points hardly
-    /// move at all).
-    void set_uniform_viscosity();
+    /// move at all.)
+    void set_damping();
     const dealii::Vector<double> &viscous_diagonal() const
     {
       return damping;

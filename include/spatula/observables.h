@@ -48,9 +48,32 @@ namespace spatula
     }
   };
 
-  /// An instability passed by continuation.
+  /**
+   * An instability passed under displacement control (model.md §6): a step
+   * at the smallest size allowed that Newton could not take, or that leapt
+   * (it released energy, or lost contact), and where the continuation or
+   * the leap landed.
+   */
   struct Jump
   {
+    enum class Kind
+    {
+      /// The tangent before it is (nearly) singular, or already indefinite.
+      limit_point,
+      /// The tangent is regular, but the strip moved to another equilibrium
+      /// and released more than Step control/Jump energy.
+      jump,
+      /// Neither: Newton failed for other reasons (stick/slip switching)
+      /// and the continuation only traversed a solver failure.
+      solver_failure
+    };
+
+    /// What is measured on either side of it.
+    struct Side
+    {
+      double alpha = 0., F_res = 0., contact_length = 0., Pi_a_ratio = 0.;
+    };
+
     double       ubar = 0., theta_sh = 0.;
     /// -(change of stored energy) + work of the grip - friction work.
     double       energy_released = 0.;
@@ -59,15 +82,24 @@ namespace spatula
     unsigned int pseudo_steps = 0;
     /// Smallest eigenvalue of the tangent before the jump / initial one.
     double       eigenvalue_ratio = 0.;
-    bool         detached = false;
+    Kind         kind = Kind::solver_failure;
+    Side         before, after;
+    /// It ended the load-bearing contact: the snap-off.
+    bool         ends_contact = false;
 
     /// A real limit point has a (nearly) singular tangent, or one that has
-    /// already turned indefinite; where it has not, Newton failed for other
-    /// reasons (stick/slip switching) and the continuation only traversed a
-    /// solver failure.
+    /// already turned indefinite.
     bool limit_point() const
     {
       return eigenvalue_ratio < 1e-2;
+    }
+
+    /// "limit point", "jump" or "solver failure".
+    const char *kind_name() const
+    {
+      return kind == Kind::limit_point ? "limit point" :
+             kind == Kind::jump        ? "jump" :
+                                         "solver failure";
     }
   };
 
@@ -83,22 +115,26 @@ namespace spatula
     double alpha_star        = 0.;
     double alpha_star_change = 0.;
     double eigenvalue_ratio_at_d = 0.;
+    /// The instability after d (index into RunSummary::jumps).
+    unsigned int snap_off = 0;
 
     /// Update b and c with the newest converged state (jumps excluded).
     void observe(const std::vector<StepRecord> &records, const double Pi_a0);
 
     /// The strip snapped off from `last_attached` to `landed`: d and e, and
     /// alpha* with the evidence for it.
-    void snapped_off(const StepRecord &last_attached,
-                     const StepRecord &landed,
-                     const double      eigenvalue_ratio,
-                     const double      change_against_coarser_step)
+    void snapped_off(const StepRecord  &last_attached,
+                     const StepRecord  &landed,
+                     const double       eigenvalue_ratio,
+                     const double       change_against_coarser_step,
+                     const unsigned int instability)
     {
       d                     = last_attached;
       alpha_star            = last_attached.alpha;
       eigenvalue_ratio_at_d = eigenvalue_ratio;
       alpha_star_change     = change_against_coarser_step;
       e                     = landed;
+      snap_off              = instability;
     }
   };
 
@@ -112,7 +148,10 @@ namespace spatula
 
   struct RunSummary
   {
-    std::string             status;  ///< detached, max_displacement_reached, failed
+    /// detached (a snap-off ended the contact), peeled_off (the contact
+    /// ended without an instability), max_displacement_reached, failed or
+    /// interrupted.
+    std::string             status;
     std::string             message;
     PeelingEvents           events;
     std::vector<Jump>       jumps;
@@ -129,6 +168,19 @@ namespace spatula
     double       energy_balance_error = 0.;
     double       initial_eigenvalue = 0.;
     std::vector<Timing> timings;
+    /// How the program was called.
+    std::string command_line;
+
+    /// What supports alpha* besides the state d itself (model.md §6).
+    struct Evidence
+    {
+      /// The largest alpha of the states after c (up to d, or to the end).
+      double alpha_max_after_c = 0., ubar_of_alpha_max = 0.;
+      /// duPx/dubar over the last nm of pull before d, and whether the pad
+      /// slides as a whole there (every point in contact slips).
+      double uPx_rate_at_d  = 0.;
+      bool   pad_slides_at_d = false;
+    } evidence;
   };
 } // namespace spatula
 

@@ -17,7 +17,11 @@
 
 namespace spatula
 {
-  /// history.csv: a header, then one row per converged step, flushed at once.
+  /**
+   * history.csv: a header, then one row per converged step, flushed at once.
+   * A failed write throws OutputError and leaves the file ending with the
+   * last whole row.
+   */
   class HistoryWriter
   {
   public:
@@ -25,11 +29,21 @@ namespace spatula
     void write(const StepRecord &r);
 
   private:
-    std::ofstream out;
+    void append(const std::string &line);
+
+    const std::string filename;
+    std::ofstream     out;
+    /// Bytes of the file that hold whole rows.
+    std::size_t       complete = 0;
   };
 
-  /// The console line of a converged step (rotation stages show theta_sh).
-  void print_step(const StepRecord &r, const bool rotating);
+  /// The console line of a converged step (rotation stages show theta_sh),
+  /// with how far the peel has come (contact length, Pi_a / Pi_a0).
+  void print_step(const StepRecord &r, const bool rotating, const double Pi_a0);
+  /// The start-up banner: the version line (with `machine`, else just the
+  /// name), then "what: text" lines.
+  void print_banner(const std::vector<std::pair<std::string, std::string>> &lines,
+                    const bool                                              machine);
   /// The console line of an instability passed.
   void print_jump(const Jump &j);
   /// The console summary at the end of a run: status, events, alpha*,
@@ -50,31 +64,37 @@ namespace spatula
   };
 
   /**
-   * ParaView output: solution-NNNNN.vtu (displacement, Cauchy stress) and
-   * pad-NNNNN.vtu (gap, tractions and stick/slip state at the contact
-   * points), both listed per step in solution.pvd.
+   * ParaView output (doc/paraview.md): solution-NNNNN.vtu, the bulk in the
+   * deformed configuration with its displacement and Cauchy stress, and
+   * pad-NNNNN.vtu, the pad's contact points with gap, tractions and
+   * stick/slip state, listed in solution.pvd and pad.pvd with the load
+   * parameter as their time. Every file is written whole or not at all
+   * (OutputError).
    */
   class VtuWriter
   {
   public:
     explicit VtuWriter(const std::string &directory);
 
-    void write(const unsigned int           step,
-               const double                 ubar,
-               const Discretisation<2>     &discretisation,
-               const NeoHookean<2>         &material,
+    void write(const unsigned int            step,
+               const double                  time,
+               const Discretisation<2>      &discretisation,
+               const NeoHookean<2>          &material,
                const dealii::Vector<double> &u,
-               const PadField              &pad);
+               const PadField               &pad);
 
-    /// The files listed in solution.pvd, which a resumed run carries over.
-    std::vector<std::pair<unsigned int, std::string>> &listed()
+    /// The steps and times listed in the .pvd files, which a resumed run
+    /// carries over.
+    std::vector<std::pair<unsigned int, double>> &listed()
     {
       return records;
     }
 
+    static std::string file_name(const std::string &part, const unsigned int step);
+
   private:
-    const std::string                                directory;
-    std::vector<std::pair<unsigned int, std::string>> records;
+    const std::string                            directory;
+    std::vector<std::pair<unsigned int, double>> records;
   };
 } // namespace spatula
 

@@ -114,6 +114,11 @@ namespace spatula
       double       jump_step         = 1e-2;
       double       jump_energy       = 1e-3;
       double       jump_peel_rate    = 10.;
+      /// A converged step whose solution is farther than this from the
+      /// predictor, relative to the predictor's move, leapt off the path.
+      double       leap_departure    = 3.;
+      /// ... or whose tangent velocity is this factor smaller than before.
+      double       leap_velocity_drop = 2.;
 
       static void declare(dealii::ParameterHandler &prm);
       void        parse(dealii::ParameterHandler &prm);
@@ -169,13 +174,24 @@ namespace spatula
       void        parse(dealii::ParameterHandler &prm);
     };
 
+    /// The operator M of the pseudo-time flow M du/dt = -R(u).
+    enum class Damping
+    {
+      lumped_mass,
+      uniform
+    };
+
     struct Continuation
     {
       bool         enabled            = true;
+      Damping      damping            = Damping::lumped_mass;
       double       initial_viscosity  = 1e-2;
       double       pseudo_step_length = 0.5;
       double       initial_push       = 0.01;
       unsigned int max_pseudo_steps   = 400;
+      /// An instability ends the load-bearing contact when the force after
+      /// it is below this fraction of the force before it.
+      double       contact_loss_fraction = 0.5;
       double       detached_fraction  = 0.05;
 
       static void declare(dealii::ParameterHandler &prm);
@@ -185,7 +201,14 @@ namespace spatula
     /// Arc-length tracing of the equilibrium branch through the snap-off.
     struct PathFollowing
     {
+      /// Which instability the branch is traced through.
+      enum class Through
+      {
+        snap_off,
+        first_limit_point
+      };
       bool         enabled        = false;
+      Through      through        = Through::snap_off;
       double       start_before_d = 2.;
       double       arc_step       = 0.05;
       unsigned int max_steps      = 3000;
@@ -197,7 +220,7 @@ namespace spatula
     struct Output
     {
       std::string  directory    = "output";
-      unsigned int vtu_interval = 0;
+      unsigned int vtu_interval = 10;
       unsigned int checkpoint_interval = 25;
       bool         verbose      = true;
       bool         timings      = true;
@@ -221,8 +244,11 @@ namespace spatula
     Parameters::PathFollowing path_following;
     Parameters::Output       output;
 
-    /// The full parameter set as JSON, for summary.json.
-    std::string json;
+    /// The full parameter set as JSON, for summary.json, and in .prm format
+    /// without documentation, for the output directory's parameters.prm.
+    std::string json, prm_text;
+    /// How the program was called (summary.json); not a parameter.
+    std::string command_line;
 
     static void declare(dealii::ParameterHandler &prm);
     void        parse(dealii::ParameterHandler &prm);
@@ -238,8 +264,15 @@ namespace spatula
                               const std::vector<std::string> &overrides = {});
   };
 
-  /// Write every entry with its default and documentation in .prm format.
-  void print_parameters(std::ostream &out);
+  /**
+   * Write every entry with its value and documentation, in .prm format or
+   * as JSON ("prm", "json"): the defaults, or those of a scene file (may be
+   * empty) with the overrides applied. Throws InputError as read() does.
+   */
+  void print_parameters(std::ostream                   &out,
+                        const std::string              &filename  = "",
+                        const std::vector<std::string> &overrides = {},
+                        const std::string              &format    = "prm");
 } // namespace spatula
 
 #endif

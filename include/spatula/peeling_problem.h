@@ -22,6 +22,7 @@
 #include <chrono>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -129,7 +130,16 @@ namespace spatula
     /// failed or leapt at the smallest size allowed): bracket it, pass it by
     /// continuation, record it. False when the run ends there.
     bool pass_instability(LoadStepper &stepper, Attempt attempt, Candidate candidate,
-                          const Level &next, const double ds);
+                          const double ds);
+    /// The candidate leaves no contact, or shrinks it while the force falls
+    /// below Contact loss fraction of the converged state's: it ended the
+    /// load-bearing contact.
+    bool ends_contact(const Candidate &c) const;
+    /// The last accepted step left no pad point in contact without an
+    /// instability: the run ends with status peeled_off.
+    bool peeled_off();
+    /// Complete the record of an instability passed and list it.
+    void record_jump(Jump &jump, const StepRecord &before, const double released);
     /// Take the attempt as the new converged state and record it.
     void accept(const Attempt     &attempt,
                 const Candidate   &c,
@@ -144,6 +154,10 @@ namespace spatula
     /// none to start from.
     bool trace_branch(const double ubar_d);
     RunSummary finish();
+    /// What the start-up banner says of the run.
+    std::vector<std::pair<std::string, std::string>> banner() const;
+    /// The evidence for alpha* from the records (RunSummary::Evidence).
+    void       find_evidence();
 
     void setup_system();
     /// One round of the flagged mesh change, carrying the vectors over, and
@@ -155,6 +169,8 @@ namespace spatula
     std::string diagnose(const Attempt &a, double ds) const;
     /// VTU of a state, labelled as record r.
     void write_vtu(const StepRecord &r, const ConvergedState<dim> &s) const;
+    /// VTU of b and c where the interval has not written them.
+    void write_event_vtu();
 
     /// Write (or, loading, restore) everything a resumed run needs.
     void transfer(Checkpoint &c, LoadStepper::State &s);
@@ -189,6 +205,17 @@ namespace spatula
     std::vector<std::vector<char>>        mesh_changes;
     unsigned int                          steps_since_check = 0;
     unsigned int                          last_checkpoint   = 0;
+    /// A write failed: the run ended there (its checkpoint is kept).
+    bool                                  output_failed = false;
+    /// Path following has traced its branch.
+    bool                                  traced = false;
+    /// For ParaView: the states that may be b (the first alpha maximum, seen
+    /// a step after it; Pi_a leaving -Pi_a0) and c (known only at the end),
+    /// and the state before the last step.
+    struct
+    {
+      std::optional<ConvergedState<dim>> previous, b_alpha, b_leaves, c;
+    } event_states;
     /// Wall time of the run before it was last resumed, and when it was.
     double                                earlier_wall_time = 0.;
     std::chrono::steady_clock::time_point run_start;
