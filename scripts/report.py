@@ -149,8 +149,9 @@ def main():
                "`peeled_off`: stable to the last pad point, no α\\*; the largest α after c "
                "is given instead.", "",
                "| type | angle (°) | α\\* (°) | mechanism | F_res at d (nN) | contact at d (nm) "
-               "| Π_a/Π_a0 at d | F after / F at d | earlier jumps | pad slides |",
-               "|---|---|---|---|---|---|---|---|---|---|"]
+               "| Π_a/Π_a0 at d | F after / F at d | earlier jumps | pad slides "
+               "| largest α from c to d with ≥ 1 nm of contact (°) |",
+               "|---|---|---|---|---|---|---|---|---|---|---|"]
         for k in ("I", "II", "III"):
             for a, r in sorted(types.get(k, {}).items()):
                 md.append(mechanism_row(k, a, r))
@@ -371,14 +372,29 @@ def mechanism_row(kind, angle, run):
     jumps = run.get("instabilities", [])
     if not ev or run["status"] != "detached":
         return (f"| {kind} | {angle:g} | – | {run['status']} | | | | | "
-                f"{sum(1 for j in jumps if j['kind'] != 'solver failure')} | |")
+                f"{sum(1 for j in jumps if j['kind'] != 'solver failure')} | | "
+                f"{fmt(alpha_max_held(run), 3)} |")
     snap = [j for j in jumps if j["ends_contact"]]
     after = snap[-1]["after"]["F_res_nN"] / ev["F_res_at_d_nN"] if snap else float("nan")
     earlier = sum(1 for j in jumps if not j["ends_contact"] and j["kind"] != "solver failure")
     return (f"| {kind} | {angle:g} | {run['alpha_star_deg']:.3f} | {ev['mechanism']} | "
             f"{ev['F_res_at_d_nN']:.1f} | {ev['contact_length_at_d_nm']:.2f} | "
             f"{ev['Pi_a_ratio_at_d']:.3f} | {after:.2f} | {earlier} | "
-            f"{'yes' if ev['pad_slides_at_d'] else 'no'} |")
+            f"{'yes' if ev['pad_slides_at_d'] else 'no'} | {fmt(alpha_max_held(run), 3)} |")
+
+
+def alpha_max_held(run):
+    """The largest force angle from c to d while at least 1 nm of pad is in
+    contact (a remnant of one pad point holds only a normal force, so its
+    alpha tends to 90 degrees): what the peel itself reaches, for comparison."""
+    c = run["points"].get("c")
+    if not c:
+        return None
+    d = run["points"].get("d")
+    last = d["step"] if d else float("inf")
+    held = [r["alpha_deg"] for r in run["history"]
+            if c["step"] <= r["step"] <= last and r["contact_length_nm"] >= 1. and not r["jump"]]
+    return max(held) if held else None
 
 
 def count_status(runs):

@@ -98,7 +98,9 @@ namespace spatula
         stride          = free ? std::min(2. * stride, 64. * pseudo_length) : pseudo_length;
         c        = std::max(c * std::clamp(moved / stride, 0.1, 4.), 2. * failed_at);
         failed_at *= 0.5;
-        if (prm.output.verbose && (jump.pseudo_steps + 1) % 25 == 0)
+        // A line after the first pseudo step says that a continuation runs
+        // (and lets a test signal one in the middle), then one every 25.
+        if (prm.output.verbose && (jump.pseudo_steps == 0 || (jump.pseudo_steps + 1) % 25 == 0))
           std::cout << "      continuation towards ubar " << next.ubar << ": pseudo step "
                     << jump.pseudo_steps + 1 << ", viscosity " << c << ", moved " << moved
                     << " nm" << (free ? ", no contact left" : "") << std::endl;

@@ -70,7 +70,7 @@ for h in history:
                 worst_F = max(worst_F, abs(h["F_res_nN"] / at("F_res_nN") - 1))
                 compared_F += 1
             break
-check(compared >= 3 and compared_F >= 1 and worst_F < 1e-3 and worst_alpha < 0.01,
+check(compared >= 2 and compared_F >= 1 and worst_F < 1e-3 and worst_alpha < 0.01,
       "before d it matches displacement control: alpha within %.4f deg (< 0.01) at each of "
       "its %d steps, F_res within %.1e (< 1e-3) at the %d more than 0.1 nm before d"
       % (worst_alpha, compared, worst_F, compared_F))

@@ -7,8 +7,12 @@
 # checkpoint for the right one.
 source "$(dirname "$0")/run_test.sh"
 export OPENBLAS_NUM_THREADS=1
+# Pseudo steps a quarter of the default: the snap-off's continuation then
+# takes long enough (a hundred pseudo steps or more) for a signal sent after its
+# first progress line to arrive inside it.
 scene=(--threads 1 --set "Mesh/Cells along length=60" --set "Mesh/Cells through height=3"
-       --set "Output/VTU interval=0" --set "Output/Checkpoint interval=10")
+       --set "Output/VTU interval=0" --set "Output/Checkpoint interval=10"
+       --set "Continuation/Pseudo step length=0.125")
 run() { local dir=$1; shift; "$spatula" "${scene[@]}" --set "Output/Directory=$work/$dir" "$@" \
           "$top/parameters/default.prm"; }
 rows() { cat "$work/$1/history.csv" 2>/dev/null | wc -l; }
