@@ -188,10 +188,21 @@ namespace spatula
 
       void factorize_numeric() override
       {
+        // The Jacobians of one pattern differ little from one to the next:
+        // the pivot order of the last full factorisation serves again
+        // (klu_refactor, about half the time) while the pivots keep their
+        // size; once the smallest has fallen a thousandfold against the
+        // largest since then, or one is zero, KLU pivots afresh.
+        if (numeric && !singular &&
+            klu_l_refactor(Ap.data(), Ai.data(), Ax.data(), symbolic, numeric, &common) &&
+            common.status == KLU_OK &&
+            klu_l_rcond(symbolic, numeric, &common) && common.rcond > 1e-3 * full_rcond)
+          return;
         if (numeric)
           klu_l_free_numeric(&numeric, &common);
         numeric  = klu_l_factor(Ap.data(), Ai.data(), Ax.data(), symbolic, &common);
         singular = common.status == KLU_SINGULAR;
+        full_rcond = numeric && klu_l_rcond(symbolic, numeric, &common) ? common.rcond : 0.;
         if (!numeric && !singular)
           throw std::runtime_error("KLU factorisation failed with status " +
                                    std::to_string(common.status));
@@ -210,7 +221,8 @@ namespace spatula
       mutable klu_l_common common;
       klu_l_symbolic      *symbolic = nullptr;
       klu_l_numeric       *numeric  = nullptr;
-      bool                 singular = false;
+      bool                 singular   = false;
+      double               full_rcond = 0.;
     };
 
     /// MUMPS, multifrontal with BLAS-3 kernels, on one MPI rank. MPI is

@@ -2,6 +2,7 @@
 
 #include <spatula/newton_solver.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -68,6 +69,9 @@ namespace spatula
     Result result;
     double first_norm = -1.;
     bool   diverged   = false;
+    // The residual KINSOL evaluated last; the verdict below is most often
+    // at that very state and need not assemble it again.
+    Vector<double> last_u, last_F;
 
     kinsol.reinit_vector = [&](Vector<double> &v) { v.reinit(u.size()); };
 
@@ -82,6 +86,8 @@ namespace spatula
           const double norm = dst.linfty_norm();
           if (!std::isfinite(norm))
             return 1;
+          last_u = src;
+          last_F = dst;
           if (first_norm < 0)
             first_norm = norm;
           else if (norm > prm.divergence_factor * std::max(first_norm, prm.residual_tolerance) ||
@@ -144,7 +150,11 @@ namespace spatula
 
     // The verdict is ours, not KINSOL's.
     Vector<double> F(u.size());
-    if (!system.residual(u, F))
+    const bool     known = last_u.size() == u.size() &&
+                       std::equal(u.begin(), u.end(), last_u.begin());
+    if (known)
+      F = last_F;
+    else if (!system.residual(u, F))
       {
         result.converged = false;
         result.residual_norm = std::numeric_limits<double>::infinity();

@@ -65,11 +65,17 @@ namespace spatula
 
   OutputDirectory::~OutputDirectory()
   {
+    release_lock();
+  }
+
+  void OutputDirectory::release_lock()
+  {
     if (lock < 0)
       return;
     std::error_code ignored;
     fs::remove(path + "/.spatula.lock", ignored);
     ::close(lock);
+    lock = -1;
   }
 
   void OutputDirectory::clear_outputs_and_write(const std::string &name, const std::string &text)
@@ -97,12 +103,7 @@ namespace spatula
     std::error_code ignored;
     if (!written.empty())
       fs::remove(path + "/" + written, ignored);
-    if (lock >= 0)
-      {
-        fs::remove(path + "/.spatula.lock", ignored);
-        ::close(lock);
-        lock = -1;
-      }
+    release_lock();
     if (created)
       fs::remove(path, ignored);
   }

@@ -1,4 +1,7 @@
 set(TEST_LIBRARIES spatula_core)
+# A guard against a hang, not a measure of speed: on a busier machine the
+# longest tests took 1.9 times as long as here, past deal.II's 600 s.
+set(TEST_TIME_LIMIT 1500)
 set(TEST_TARGET spatula)
 deal_ii_pickup_tests()
 
@@ -70,6 +73,13 @@ set_tests_properties(tests/hard_geometry.release PROPERTIES COST 81)
 # the two cores (one factorisation 7 x slower, doc/performance.md).
 get_property(spatula_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${spatula_tests} PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+# The test programs assemble on one thread: two tests at once already fill
+# both cores, and on the coarse test meshes a second thread saves a tenth
+# at best. (The scripts' runs set --threads themselves.)
+set(program_tests ${spatula_tests})
+list(FILTER program_tests INCLUDE REGEX "^tests/")
+set_tests_properties(${program_tests} PROPERTIES
+  ENVIRONMENT "OPENBLAS_NUM_THREADS=1;DEAL_II_NUM_THREADS=1")
 
 # `ctest -L quick`: the laws, the tangent, the command line and the faults,
 # about 2.5 minutes on one core once the test programs are built (the

@@ -112,7 +112,13 @@ echo "OK     --resume compares values: 4.0 is the checkpoint's 4"
 "$spatula" --threads 1 --set "Mesh/Cells along length=960" --set "Mesh/Cells through height=48" \
   --set "Output/Directory=$work/early" "$top/parameters/default.prm" > "$work/early.out" 2> "$work/early.err" &
 pid=$!
-sleep 0.5
+# Not before the handler is installed (SIGTERM's bit in SigCgt): loading the
+# libraries before main() can take more than a second on a busy machine.
+for _ in $(seq 600); do
+  mask=$(awk '/^SigCgt/ {print $2}' /proc/$pid/status 2>/dev/null) || break
+  [ -n "$mask" ] && (( (16#$mask >> 14) & 1 )) && break
+  sleep 0.05
+done
 kill -TERM $pid; wait $pid
 status=$?
 [ $status -eq 3 ] && grep -q "during start-up" "$work/early.err" && [ ! -e "$work/early" ] ||

@@ -31,6 +31,9 @@ namespace spatula
     void abandon();
 
   private:
+    /// Removes the lock file and closes it (once).
+    void release_lock();
+
     const std::string path;
     bool              created = false;
     int               lock    = -1;
