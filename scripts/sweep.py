@@ -21,7 +21,9 @@ concurrently (-j, default: all cores), each with one assembly thread and one
 BLAS thread, so processes x threads never exceed the cores. A scene whose
 summary.json exists and is neither "failed" nor "interrupted" is skipped, so an interrupted sweep
 resumes where it stopped, a killed scene from its checkpoint (spatula --resume).
-One line is printed per finished scene.
+One line is printed per finished scene. Ctrl-C (SIGINT) starts no further
+scene; the running ones, which the terminal's Ctrl-C reaches too, stop after
+their current step with a checkpoint, and the sweep exits with status 130.
 
 Spreading a sweep over machines: every scene has a fixed index in the
 expanded list; --shard K/N runs the scenes whose index is K mod N (K from 0).
@@ -37,6 +39,7 @@ import itertools
 import json
 import os
 import sys
+import threading
 import time
 
 import spatula_run
@@ -74,9 +77,15 @@ def complete(directory):
     return s is not None and s.get("status") not in (None, "failed", "interrupted")
 
 
+# Set once the sweep is interrupted: no scene starts after that.
+stopping = threading.Event()
+
+
 def run_scene(spatula, base, directory, overrides):
     # A killed or interrupted scene goes on from its checkpoint; one that
     # cannot (a checkpoint of another scene, say: exit status 2) starts anew.
+    if stopping.is_set():
+        return None, 0.
     log, wall = os.path.join(directory, "run.log"), 0.
     status = 2
     if os.path.exists(os.path.join(directory, "checkpoint.bin")):
@@ -159,7 +168,10 @@ def main():
           f"running {len(todo)} with {jobs} at a time", flush=True)
     failures = 0
     start = time.time()
-    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+    # Not a `with` block: its exit would wait for the scenes not yet started
+    # and start them, so that Ctrl-C would not stop the sweep.
+    pool = concurrent.futures.ThreadPoolExecutor(max_workers=jobs)
+    try:
         futures = {pool.submit(run_scene, args.spatula, base, d, o): d for d, base, o in todo}
         for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
             directory = futures[future]
@@ -167,6 +179,14 @@ def main():
             failures += status != 0
             print(f"[{done}/{len(todo)}] {os.path.relpath(directory, TOP)}: "
                   f"{describe(directory)} ({seconds:.0f} s)", flush=True)
+    except KeyboardInterrupt:
+        stopping.set()
+        print("sweep: interrupted; the running scenes stop after their current step "
+              "(a Ctrl-C reaches them too), no other starts; run the sweep again to go on",
+              flush=True)
+        pool.shutdown(wait=True, cancel_futures=True)
+        return 130
+    pool.shutdown()
     print(f"sweep: done in {time.time() - start:.0f} s, {failures} failed", flush=True)
     return 1 if failures else 0
 

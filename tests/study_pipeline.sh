@@ -18,6 +18,29 @@ python3 "$top/scripts/sweep.py" -j 2 --output "$work/results" "$top/tests/small_
 grep -q "6 already complete, running 0" "$work/again.log" || fail "a complete sweep is skipped"
 echo "OK     a complete sweep is not run again"
 
+# Ctrl-C stops a sweep: no scene starts after it, and a second call goes on.
+# (A background job of a script ignores SIGINT; the wrapper restores it.)
+short=(-j 1 --output "$work/stop" --set "Loading/Maximum displacement=3" "$top/tests/small_sweep.json")
+/usr/bin/python3 -c 'import os, signal, sys
+signal.signal(signal.SIGINT, signal.SIG_DFL)
+os.execv(sys.executable, [sys.executable] + sys.argv[1:])' "$top/scripts/sweep.py" "${short[@]}" \
+  > "$work/stop.log" 2>&1 &
+pid=$!
+for _ in $(seq 1200); do grep -q '^\[1/' "$work/stop.log" && break; sleep 0.05; done
+kill -INT $pid; wait $pid
+status=$?
+started=$(ls "$work/stop/angles" | wc -l)
+[ $status -eq 130 ] && grep -q "sweep: interrupted" "$work/stop.log" && [ "$started" -lt 6 ] ||
+  { cat "$work/stop.log"; fail "an interrupted sweep stops (exit $status, $started scenes begun)"; }
+python3 "$top/scripts/sweep.py" "${short[@]}" > "$work/resumed.log" 2>&1
+printed=$(grep -c '^\[' "$work/stop.log")
+complete=$(sed -n 's/.* \([0-9]*\) already complete.*/\1/p' "$work/resumed.log")
+[ "${complete:-0}" -ge "$printed" ] && [ "${complete:-6}" -lt 6 ] &&
+  [ "$(grep -c '^\[' "$work/resumed.log")" -eq $((6 - complete)) ] &&
+  [ "$(ls "$work"/stop/angles/*/summary.json | wc -l)" -eq 6 ] ||
+  { cat "$work/stop.log" "$work/resumed.log"; fail "the interrupted sweep goes on where it stopped"; }
+echo "OK     Ctrl-C stops a sweep after $started of 6 scenes (exit 130); run again, it does the rest"
+
 /usr/bin/python3 "$top/scripts/report.py" --results "$work/results" --out "$work/doc" \
   > /dev/null || fail "the report ran"
 [ -s "$work/doc/results.md" ] && [ -s "$work/doc/results/alpha_star_types.png" ] \
