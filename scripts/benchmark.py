@@ -3,6 +3,7 @@
 
     scripts/benchmark.py [--threads N] [--set ENTRY=VALUE]... [--scenes NAME...]
     scripts/benchmark.py --scaling [--plot FILE.png]
+    scripts/benchmark.py --peer [--angles 15 45 90]
 
 Runs each scene (default: the reference scene, Type I at 30 degrees, and
 Type III at 85 degrees) to detachment and prints its wall time, steps, Newton
@@ -15,15 +16,21 @@ one factorisation plus one back-substitution with the scene's direct solver
 (Solver/Direct solver, which --set can change); the ratio printed is the wall
 time per Newton iteration over it. With --scaling it prints (and plots) these
 timings, for each of the three direct solvers (UMFPACK, KLU, MUMPS), for the
-uniform meshes 120 x 6 to 960 x 48 of degree 2 instead. Not part of ctest:
-speed is measured, not asserted.
+uniform meshes 120 x 6 to 960 x 48 of degree 2 instead. With --peer it runs
+Type I at the given angles side by side with the independent numpy/scipy
+implementation (../shared/peers/numpy-ref, or --peer-dir), each on one core
+at the same time, on its discretisation (240 x 12 cells of degree 1, 10
+Gauss points per pad face), and prints both wall times and both alpha*.
+Not part of ctest: speed is measured, not asserted.
 """
 import argparse
+import json
 import os
 import re
 import subprocess
 import sys
 import tempfile
+import time
 
 import spatula_run
 
@@ -46,6 +53,55 @@ def run(name, extra, threads, work):
                                                         "Loading/Maximum displacement=10"],
                               threads)
     return summary, spatula_run.timings(summary), floor, wall
+
+
+PEER_MESH = ["Mesh/Cells along length=240", "Mesh/Cells through height=12",
+             "Mesh/Polynomial degree=1", "Mesh/Pad quadrature points=10",
+             "Mesh/Adaptive refinement=false"]
+
+
+def peer(angles, peer_dir, extra):
+    """Type I at each angle, numpy-ref and spatula at the same time."""
+    script = os.path.join(peer_dir, "peel_friction.py")
+    if not os.path.exists(script):
+        sys.exit(f"benchmark: no {script} (give --peer-dir)")
+    print("peer: Type I, numpy-ref and spatula at the same time, one core and one BLAS thread "
+          "each, 240 x 12 cells of degree 1, 10 pad points")
+    print(f"{'theta':>5s} {'numpy-ref (s)':>13s} {'alpha*':>10s} {'spatula (s)':>11s} "
+          f"{'alpha*':>10s} {'speed-up':>8s} {'|d alpha*|':>10s}  spatula steps, iterations")
+    rows = []
+    with tempfile.TemporaryDirectory() as work:
+        for theta in angles:
+            out = os.path.join(work, f"peer-{theta:g}.csv")
+            env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
+            start = time.time()
+            numpy_ref = subprocess.Popen(["/usr/bin/python3", script, "--theta", f"{theta:g}",
+                                          "--out", out, "--max-wall", "3600"],
+                                         stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT,
+                                         env=env)
+            ours = os.path.join(work, f"spatula-{theta:g}")
+            status, wall = spatula_run.run("parameters/default.prm",
+                                           PEER_MESH + [f"Loading/Peeling angle={theta:g}",
+                                                        "Output/VTU interval=0",
+                                                        "Output/Checkpoint interval=0"] + extra,
+                                           ours, 1)
+            numpy_ref.wait()
+            peer_wall = time.time() - start
+            with open(out[:-4] + "_summary.json") as f:
+                theirs = json.load(f)
+            s = spatula_run.summary(ours)
+            a, b = theirs.get("alpha_star_deg"), s.get("alpha_star_deg") if s else None
+            t_peer = theirs.get("wall_time_s", peer_wall)
+            t_ours = s["wall_time_s"] if s else wall
+            difference = f"{abs(a - b):10.4f}" if a is not None and b is not None else f"{'-':>10s}"
+            iterations = (s["n_newton_iterations"] + s["n_failed_iterations"] +
+                          s["n_continuation_iterations"]) if s else 0
+            print(f"{theta:5g} {t_peer:13.1f} {a if a is not None else float('nan'):10.4f} "
+                  f"{t_ours:11.1f} {b if b is not None else float('nan'):10.4f} "
+                  f"{t_peer / t_ours:7.2f}x {difference}  "
+                  f"{s['n_steps'] if s else 0}, {iterations}", flush=True)
+            rows.append((theta, t_peer, a, t_ours, b))
+    return rows
 
 
 def scaling(threads, plot):
@@ -98,6 +154,12 @@ def main():
     parser.add_argument("--scaling", action="store_true",
                         help="time the floor on the meshes 120 x 6 to 960 x 48 instead")
     parser.add_argument("--plot", default=None, help="with --scaling: a log-log figure")
+    parser.add_argument("--peer", action="store_true",
+                        help="Type I side by side with numpy-ref on its discretisation")
+    parser.add_argument("--angles", nargs="+", type=float, default=[15., 45., 90.],
+                        help="with --peer: the peeling angles")
+    parser.add_argument("--peer-dir", default=os.path.join(TOP, "..", "shared", "peers",
+                                                           "numpy-ref"))
     args = parser.parse_args()
     for exe in ("spatula", "spatula-floor"):
         if not os.access(os.path.join(TOP, "build", exe), os.X_OK):
@@ -110,6 +172,9 @@ def main():
           f"overrides {args.set or 'none'}")
     if args.scaling:
         scaling(args.threads, args.plot)
+        return 0
+    if args.peer:
+        peer(args.angles, args.peer_dir, args.set)
         return 0
     with tempfile.TemporaryDirectory() as work:
         for name in args.scenes:

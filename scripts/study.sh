@@ -39,7 +39,13 @@ for name in "${@:-angles thickness shaft}"; do
   for n in $name; do sweeps+=("parameters/sweeps/$n.json"); done
 done
 
+# Longest scenes first, timed by the fast preset's study if it ran: the last
+# scene started then is a short one, and no core idles at the end.
+order=()
+if [ "$preset" != fast ] && [ -d results/study-fast ]; then
+  order=(--order-from results/study-fast)
+fi
 start=$(date +%s)
-python3 scripts/sweep.py "${mesh[@]}" --output "$results" "${sweeps[@]}"
+python3 scripts/sweep.py "${mesh[@]}" "${order[@]}" --output "$results" "${sweeps[@]}"
 /usr/bin/python3 scripts/report.py --results "$results" --out doc \
   --note "$note Study run by scripts/study.sh --preset $preset $*; sweep wall time $(( $(date +%s) - start )) s on $(nproc) cores."

@@ -72,6 +72,18 @@ def expand(sweep, extra=None):
     return scenes
 
 
+def longest_first(work, earlier):
+    """The work, longest first by the wall times of an earlier sweep: with
+    as many scenes as cores, the last one started decides when the sweep
+    ends, so it should be a short one. Unknown scenes go first, in order."""
+    def seconds(item):
+        sweep, scene = item[0].split(os.sep)[-2:]
+        s = spatula_run.summary(os.path.join(earlier, sweep, scene))
+        t = s.get("wall_time_s") if s else None
+        return -t if isinstance(t, (int, float)) else -float("inf")
+    return sorted(work, key=seconds)
+
+
 def complete(directory):
     s = spatula_run.summary(directory)
     return s is not None and s.get("status") not in (None, "failed", "interrupted")
@@ -132,7 +144,12 @@ def main():
                              "sweep file, named after its output)")
     parser.add_argument("--set", action="append", default=[], metavar="ENTRY=VALUE",
                         help="an extra override for every scene (repeatable)")
-    parser.add_argument("--list", action="store_true", help="print the scenes and stop")
+    parser.add_argument("--order-from", default=None, metavar="DIR",
+                        help="start the scenes longest first, by the wall times of an "
+                             "earlier run of the sweeps written below DIR (as with --output; "
+                             "e.g. results/study-fast); scenes without one there start first")
+    parser.add_argument("--list", action="store_true",
+                        help="print the scenes in the order they would start, and stop")
     args = parser.parse_args()
 
     if args.shard:
@@ -156,6 +173,10 @@ def main():
             if index % n == k:
                 work.append((os.path.join(output, name), base, overrides))
 
+    if args.order_from:
+        if not os.path.isdir(args.order_from):
+            sys.exit(f"sweep: --order-from {args.order_from}: not a directory")
+        work = longest_first(work, args.order_from)
     if args.list:
         for directory, _, overrides in work:
             print(os.path.relpath(directory, TOP), overrides)

@@ -190,7 +190,7 @@ namespace spatula
       {
         // The Jacobians of one pattern differ little from one to the next:
         // the pivot order of the last full factorisation serves again
-        // (klu_refactor, about half the time) while the pivots keep their
+        // (klu_refactor, a third of the time) while the pivots keep their
         // size; once the smallest has fallen a thousandfold against the
         // largest since then, or one is zero, KLU pivots afresh.
         if (numeric && !singular &&

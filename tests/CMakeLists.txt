@@ -71,13 +71,15 @@ set_tests_properties(tests/hard_geometry.release PROPERTIES COST 81)
 
 # ctest -j2 runs two tests at once; OpenBLAS threads would then fight over
 # the two cores (one factorisation 7 x slower, doc/performance.md).
+# The test programs also assemble on one thread: two tests at once already
+# fill both cores, and on the coarse test meshes a second thread saves a
+# tenth at best. (The scripts' runs set --threads themselves.)
 get_property(spatula_tests DIRECTORY PROPERTY TESTS)
-set_tests_properties(${spatula_tests} PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
-# The test programs assemble on one thread: two tests at once already fill
-# both cores, and on the coarse test meshes a second thread saves a tenth
-# at best. (The scripts' runs set --threads themselves.)
 set(program_tests ${spatula_tests})
 list(FILTER program_tests INCLUDE REGEX "^tests/")
+set(script_tests ${spatula_tests})
+list(FILTER script_tests EXCLUDE REGEX "^tests/")
+set_tests_properties(${script_tests} PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 set_tests_properties(${program_tests} PROPERTIES
   ENVIRONMENT "OPENBLAS_NUM_THREADS=1;DEAL_II_NUM_THREADS=1")
 

@@ -18,6 +18,22 @@ python3 "$top/scripts/sweep.py" -j 2 --output "$work/results" "$top/tests/small_
 grep -q "6 already complete, running 0" "$work/again.log" || fail "a complete sweep is skipped"
 echo "OK     a complete sweep is not run again"
 
+# Longest first by an earlier run's wall times (here the run above's).
+python3 "$top/scripts/sweep.py" --list --order-from "$work/results" "$top/tests/small_sweep.json" \
+  > "$work/order.log" 2>&1 || { cat "$work/order.log"; fail "--order-from lists"; }
+/usr/bin/python3 - "$work" <<'PY' || fail "--order-from starts the longest scene first"
+import json, os, sys
+work = sys.argv[1]
+names = [line.split()[0].split("/")[-1] for line in open(os.path.join(work, "order.log"))]
+times = [json.load(open(os.path.join(work, "results", "angles", n, "summary.json")))["wall_time_s"]
+         for n in names]
+assert len(names) == 6 and times == sorted(times, reverse=True), (names, times)
+PY
+python3 "$top/scripts/sweep.py" --list --order-from "$work/none" "$top/tests/small_sweep.json" \
+  > "$work/order.log" 2>&1 && fail "--order-from a missing directory is refused"
+grep -q "not a directory" "$work/order.log" || fail "--order-from says why it refuses"
+echo "OK     --order-from lists the scenes longest first by an earlier run's times"
+
 # Ctrl-C stops a sweep: no scene starts after it, and a second call goes on.
 # (A background job of a script ignores SIGINT; the wrapper restores it.)
 short=(-j 1 --output "$work/stop" --set "Loading/Maximum displacement=3" "$top/tests/small_sweep.json")
