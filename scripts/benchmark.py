@@ -30,7 +30,6 @@ import re
 import subprocess
 import sys
 import tempfile
-import time
 
 import spatula_run
 
@@ -60,6 +59,11 @@ PEER_MESH = ["Mesh/Cells along length=240", "Mesh/Cells through height=12",
              "Mesh/Adaptive refinement=false"]
 
 
+def newton_iterations(s):
+    """All Newton iterations of a run: accepted, in cut steps, in continuation."""
+    return s["n_newton_iterations"] + s["n_failed_iterations"] + s["n_continuation_iterations"]
+
+
 def peer(angles, peer_dir, extra):
     """Type I at each angle, numpy-ref and spatula at the same time."""
     script = os.path.join(peer_dir, "peel_friction.py")
@@ -69,39 +73,32 @@ def peer(angles, peer_dir, extra):
           "each, 240 x 12 cells of degree 1, 10 pad points")
     print(f"{'theta':>5s} {'numpy-ref (s)':>13s} {'alpha*':>10s} {'spatula (s)':>11s} "
           f"{'alpha*':>10s} {'speed-up':>8s} {'|d alpha*|':>10s}  spatula steps, iterations")
-    rows = []
     with tempfile.TemporaryDirectory() as work:
         for theta in angles:
             out = os.path.join(work, f"peer-{theta:g}.csv")
-            env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
-            start = time.time()
             numpy_ref = subprocess.Popen(["/usr/bin/python3", script, "--theta", f"{theta:g}",
                                           "--out", out, "--max-wall", "3600"],
                                          stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT,
-                                         env=env)
+                                         env=spatula_run.environment(1))
             ours = os.path.join(work, f"spatula-{theta:g}")
-            status, wall = spatula_run.run("parameters/default.prm",
-                                           PEER_MESH + [f"Loading/Peeling angle={theta:g}",
-                                                        "Output/VTU interval=0",
-                                                        "Output/Checkpoint interval=0"] + extra,
-                                           ours, 1)
-            numpy_ref.wait()
-            peer_wall = time.time() - start
+            spatula_run.run("parameters/default.prm",
+                            PEER_MESH + [f"Loading/Peeling angle={theta:g}",
+                                         "Output/VTU interval=0",
+                                         "Output/Checkpoint interval=0"] + extra, ours, 1)
+            if numpy_ref.wait() != 0:
+                sys.exit(f"benchmark: numpy-ref failed at theta = {theta:g}")
             with open(out[:-4] + "_summary.json") as f:
                 theirs = json.load(f)
             s = spatula_run.summary(ours)
-            a, b = theirs.get("alpha_star_deg"), s.get("alpha_star_deg") if s else None
-            t_peer = theirs.get("wall_time_s", peer_wall)
-            t_ours = s["wall_time_s"] if s else wall
-            difference = f"{abs(a - b):10.4f}" if a is not None and b is not None else f"{'-':>10s}"
-            iterations = (s["n_newton_iterations"] + s["n_failed_iterations"] +
-                          s["n_continuation_iterations"]) if s else 0
-            print(f"{theta:5g} {t_peer:13.1f} {a if a is not None else float('nan'):10.4f} "
-                  f"{t_ours:11.1f} {b if b is not None else float('nan'):10.4f} "
-                  f"{t_peer / t_ours:7.2f}x {difference}  "
-                  f"{s['n_steps'] if s else 0}, {iterations}", flush=True)
-            rows.append((theta, t_peer, a, t_ours, b))
-    return rows
+            if s is None:
+                sys.exit(f"benchmark: spatula wrote no summary at theta = {theta:g}")
+            a, b = theirs.get("alpha_star_deg"), s.get("alpha_star_deg")
+            nan = float("nan")
+            difference = abs(a - b) if a is not None and b is not None else nan
+            print(f"{theta:5g} {theirs['wall_time_s']:13.1f} {nan if a is None else a:10.4f} "
+                  f"{s['wall_time_s']:11.1f} {nan if b is None else b:10.4f} "
+                  f"{theirs['wall_time_s'] / s['wall_time_s']:7.2f}x {difference:10.4f}  "
+                  f"{s['n_steps']}, {newton_iterations(s)}", flush=True)
 
 
 def scaling(threads, plot):
@@ -179,8 +176,7 @@ def main():
     with tempfile.TemporaryDirectory() as work:
         for name in args.scenes:
             s, sections, floor, wall = run(name, args.set, args.threads, work)
-            iterations = (s["n_newton_iterations"] + s["n_failed_iterations"] +
-                          s["n_continuation_iterations"])
+            iterations = newton_iterations(s)
             per_iteration = s["wall_time_s"] / iterations
             floor_time = floor["factorisation"] + floor["back_substitution"]
             print(f"\n{name}: {s['status']}, alpha* = {s['alpha_star_deg']}, "
