@@ -110,7 +110,12 @@ namespace spatula
         // left is the spring-back of a free strip). Its solution is the
         // landing only within a stride of the flow: from a state in flight
         // Newton can reach another equilibrium than the one the flow would.
-        const bool at_rest = farthest > 0.5 * pseudo_length && moved < 1e-2 * pseudo_length;
+        // Past a limit point the strip leaves the saddle slowly, so there it
+        // is at rest only once it has gone somewhere; past any other
+        // instability (a pad point leaving the contact) it may land within
+        // a fraction of a stride.
+        const bool at_rest = moved < 1e-2 * pseudo_length &&
+                             (farthest > 0.5 * pseudo_length || !jump.limit_point());
         if (at_rest || free || ++since_try >= 20)
           {
             since_try = 0;

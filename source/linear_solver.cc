@@ -193,7 +193,9 @@ namespace spatula
         // (klu_refactor, a third of the time) while the pivots keep their
         // size; once the smallest has fallen a thousandfold against the
         // largest since then, or one is zero, KLU pivots afresh.
-        if (numeric && !singular &&
+        const bool fresh = repivot;
+        repivot          = false;
+        if (numeric && !singular && !fresh &&
             klu_l_refactor(Ap.data(), Ai.data(), Ax.data(), symbolic, numeric, &common) &&
             common.status == KLU_OK &&
             klu_l_rcond(symbolic, numeric, &common) && common.rcond > 1e-3 * full_rcond)
@@ -206,6 +208,11 @@ namespace spatula
         if (!numeric && !singular)
           throw std::runtime_error("KLU factorisation failed with status " +
                                    std::to_string(common.status));
+      }
+
+      void forget_pivots() override
+      {
+        repivot = true;
       }
 
       void free_factors() override
@@ -223,6 +230,8 @@ namespace spatula
       klu_l_numeric       *numeric  = nullptr;
       bool                 singular   = false;
       double               full_rcond = 0.;
+      /// The next factorisation pivots afresh (forget_pivots).
+      bool                 repivot = false;
     };
 
     /// MUMPS, multifrontal with BLAS-3 kernels, on one MPI rank. MPI is

@@ -21,6 +21,8 @@ namespace spatula
     c.transfer(control);
     c.transfer(bracketing_snap);
     c.transfer(peel_rate);
+    c.transfer(fold_ahead);
+    c.transfer(foretold);
     c.transfer(cuts);
     c.transfer(failures);
   }
@@ -53,23 +55,23 @@ namespace spatula
     return s.bracketing_snap ? control.at_minimum() : control.at_jump_size();
   }
 
-  LoadStepper::Verdict LoadStepper::classify(const bool   converged,
-                                             const double released,
-                                             const bool   lost_contact,
-                                             const double Pi_a_change,
-                                             const double ds,
-                                             const double alpha_before)
+  LoadStepper::Verdict
+  LoadStepper::classify(const Outcome &o, const double ds, const double alpha_before)
   {
     // A converged step may still have leapt over an instability: it then
     // releases energy that a quasi-static step cannot, or, when the pad
     // slides during the snap and friction books that energy, it loses the
-    // contact, or loses adhesion far faster than the step before; either
-    // way the instability must be bracketed.
+    // contact, or loses adhesion far faster than the step before; or it
+    // went past the fold that the last step foretold, which lies beyond the
+    // real one (see accepted()), so that it cannot be on the branch it
+    // started from. Either way the instability must be bracketed.
+    const bool past_fold = s.fold_ahead > 0. && ds > s.fold_ahead;
     const bool jumped =
-      converged && (std::abs(released) > jump_energy || lost_contact ||
-                    (s.peel_rate >= 0. &&
-                     std::abs(Pi_a_change) > jump_energy + prm.jump_peel_rate * s.peel_rate * ds));
-    if (converged && !jumped)
+      o.converged &&
+      (std::abs(o.released) > jump_energy || o.leapt || past_fold ||
+       (s.peel_rate >= 0. &&
+        std::abs(o.Pi_a_change) > jump_energy + prm.jump_peel_rate * s.peel_rate * ds));
+    if (o.converged && !jumped)
       return Verdict::accept;
 
     ++s.cuts;
@@ -82,10 +84,23 @@ namespace spatula
     return Verdict::instability;
   }
 
-  void LoadStepper::accepted(const unsigned int iterations, const double Pi_a_change, const double ds)
+  void LoadStepper::accepted(const unsigned int iterations, const Outcome &o, const double ds)
   {
-    s.peel_rate = std::abs(Pi_a_change) / ds;
-    s.cuts      = 0;
+    s.peel_rate = std::abs(o.Pi_a_change) / ds;
+    // Towards a limit point |du/ds|^2 = a + b / (s_fold - s): where the last
+    // step saw it grow, 1 / |du/ds|^2 extrapolated linearly to zero foretells
+    // the fold. That function is concave in s, so the line through two of
+    // its points meets zero at or beyond s_fold, and each step foretells it
+    // nearer than the step before. Growth without a fold (points switching
+    // from stick to slip) foretells folds that do not draw nearer like
+    // that; those are not taken.
+    const double q        = 1. / (o.velocity_ratio * o.velocity_ratio);
+    const double foretold = o.velocity_ratio > 1. ? ds * q / (1. - q) : -1.;
+    // (Equal for a = 0, up to round-off.)
+    const bool nearer = s.foretold >= 0. && foretold <= s.foretold * (1. + 1e-12) - ds;
+    s.fold_ahead      = foretold >= 0. && nearer ? foretold : -1.;
+    s.foretold        = foretold;
+    s.cuts            = 0;
     control.succeeded(iterations);
   }
 
@@ -121,7 +136,9 @@ namespace spatula
     s.bracketing_snap = false;
     s.failures.clear();
     control.restart(initial);
-    s.peel_rate = -1.;
+    s.peel_rate     = -1.;
+    s.fold_ahead    = -1.;
+    s.foretold      = -1.;
   }
 
   double LoadStepper::alpha_star_change(const double ds, const double alpha_d) const

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 namespace spatula
 {
@@ -79,6 +80,7 @@ namespace spatula
     const double   ds_max = 20. * ds, ds_min = 1e-4 * ds;
     Vector<double> v;
     unsigned int   steps = 0, iterations = 0;
+    double         last_departure = std::numeric_limits<double>::infinity();
     StepRecord     turning = r;
     std::string    end     = "the step limit";
     while (steps < pf.max_steps)
@@ -133,7 +135,8 @@ namespace spatula
               }
             continue;
           }
-        const auto c = balance.judge(v);
+        const Vector<double> before = state.u;
+        const auto           c      = balance.judge(v);
         balance.advance(state, v, at, c, false);
         system.factorize_tangent(state.u, state.level);
         system.tangent_velocity(state.velocity);
@@ -149,8 +152,17 @@ namespace spatula
           std::cout << "      path following: arc step " << steps << ", ubar " << r.ubar
                     << " nm, alpha " << r.alpha << " deg, F_res " << r.F_res << " nN, contact "
                     << r.contact_length << " nm" << std::endl;
-        if (it <= prm.step_control.easy_iterations)
+        // The step grows after an easy one, unless Newton had to go farther
+        // from the predictor than the step before: the branch bends ahead
+        // (the turn, a pad point about to let go), and a longer step could
+        // converge onto another branch.
+        Vector<double> off = v, along = predicted;
+        off -= predicted;
+        along -= before;
+        const double departure = off.l2_norm() / along.l2_norm();
+        if (it <= prm.step_control.easy_iterations && departure <= last_departure)
           ds = std::min(ds * prm.step_control.growth_factor, ds_max);
+        last_departure = departure;
         if (c.detached || c.contact_length == 0.)
           {
             end = "detachment";

@@ -218,24 +218,26 @@ namespace spatula
         Candidate     candidate;
         if (attempt.newton.converged)
           candidate = balance.judge(attempt.u);
-        const double Pi_a_change = candidate.Pi_a - state.energy.Pi_a;
-
-        const bool leapt = attempt.newton.converged &&
-                           (ends_contact(candidate) ||
-                            attempt.departure > prm.step_control.leap_departure ||
-                            attempt.velocity_ratio * prm.step_control.leap_velocity_drop < 1.);
+        LoadStepper::Outcome outcome;
+        outcome.converged      = attempt.newton.converged;
+        outcome.released       = candidate.released;
+        outcome.Pi_a_change    = candidate.Pi_a - state.energy.Pi_a;
+        outcome.velocity_ratio = attempt.velocity_ratio;
+        outcome.leapt          = attempt.newton.converged &&
+                        (ends_contact(candidate) ||
+                         attempt.departure > prm.step_control.leap_departure ||
+                         attempt.velocity_ratio * prm.step_control.leap_velocity_drop < 1.);
         if (debug && attempt.newton.converged)
           std::cerr << "  step to " << next.parameter() << ": departure " << attempt.departure
-                    << ", velocity ratio " << attempt.velocity_ratio
-                    << ", released " << candidate.released << ", Pi_a change " << Pi_a_change
-                    << ", F " << candidate.F_res << ", contact " << candidate.contact_length
-                    << std::endl;
-        switch (stepper.classify(attempt.newton.converged, candidate.released, leapt,
-                                 Pi_a_change, ds, records.back().alpha))
+                    << ", velocity ratio " << attempt.velocity_ratio << ", fold ahead "
+                    << stepper.fold_ahead() << ", released " << candidate.released
+                    << ", Pi_a change " << outcome.Pi_a_change << ", F " << candidate.F_res
+                    << ", contact " << candidate.contact_length << std::endl;
+        switch (stepper.classify(outcome, ds, records.back().alpha))
           {
             case LoadStepper::Verdict::accept:
               accept(attempt, candidate, next, ds, stepper.cuts(), false);
-              stepper.accepted(attempt.newton.iterations, Pi_a_change, ds);
+              stepper.accepted(attempt.newton.iterations, outcome, ds);
               remember_for_path_following();
               if (peeled_off())
                 return false;
@@ -304,6 +306,7 @@ namespace spatula
   typename PeelingProblem<dim>::Attempt
   PeelingProblem<dim>::solve_step(const Level &next, const double ds, const bool last_resort)
   {
+    nonlinear.forget_pivots();
     const Vector<double> predicted = nonlinear.predict(next, ds);
     Attempt attempt = nonlinear.solve_from(predicted, next, 0., nullptr, 0, last_resort);
     if (attempt.newton.converged)

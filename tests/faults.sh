@@ -51,7 +51,7 @@ fi
 
 # Damaged checkpoints.
 "$spatula" "${coarse[@]}" --set "Output/Directory=$work/ck" --set "Output/Checkpoint interval=5" \
-  --set "Loading/Maximum displacement=4" "$top/parameters/default.prm" > "$work/ck.out" 2>&1 &
+  --set "Loading/Maximum displacement=40" "$top/parameters/default.prm" > "$work/ck.out" 2>&1 &
 pid=$!
 for _ in $(seq 600); do [ -e "$work/ck/checkpoint.bin" ] && break; sleep 0.05; done
 kill -INT $pid; wait $pid
@@ -60,7 +60,7 @@ cp "$work/ck/checkpoint.bin" "$work/good.bin"
 history=$(md5sum < "$work/ck/history.csv")
 damaged() { # damaged NAME: resume from the damaged checkpoint, expect a refusal
   "$spatula" "${coarse[@]}" --set "Output/Directory=$work/ck" --set "Output/Checkpoint interval=5" \
-    --set "Loading/Maximum displacement=4" --resume "$top/parameters/default.prm" \
+    --set "Loading/Maximum displacement=40" --resume "$top/parameters/default.prm" \
     > "$work/$1.out" 2> "$work/$1.err"
   local status=$?
   [ $status -eq 2 ] && one_line "$work/$1.err" && grep -q "checkpoint.bin' is damaged" "$work/$1.err" ||
@@ -97,16 +97,16 @@ PY
 damaged "with a length past its end"
 cp "$work/good.bin" "$work/ck/checkpoint.bin"
 "$spatula" "${coarse[@]}" --set "Output/Directory=$work/ck" --set "Output/Checkpoint interval=5" \
-  --set "Loading/Maximum displacement=4" --resume --threads 2 "$top/parameters/default.prm" \
+  --set "Loading/Maximum displacement=40" --resume --threads 2 "$top/parameters/default.prm" \
   > "$work/threads.out" 2> "$work/threads.err"
 status=$?
 [ $status -eq 2 ] && grep -q "written with --threads 1" "$work/threads.err" ||
   { cat "$work/threads.err"; fail "--resume with another thread count: refused (got $status)"; }
 echo "OK     --resume with another --threads is refused: $(cat "$work/threads.err")"
 "$spatula" "${coarse[@]}" --set "Output/Directory=$work/ck" --set "Output/Checkpoint interval=5" \
-  --set "Loading/Maximum displacement=4.0" --resume "$top/parameters/default.prm" > "$work/value.out" 2>&1 ||
-  { cat "$work/value.out"; fail "--resume with Maximum displacement 4.0 for 4"; }
-echo "OK     --resume compares values: 4.0 is the checkpoint's 4"
+  --set "Loading/Maximum displacement=40.0" --resume "$top/parameters/default.prm" > "$work/value.out" 2>&1 ||
+  { cat "$work/value.out"; fail "--resume with Maximum displacement 40.0 for 40"; }
+echo "OK     --resume compares values: 40.0 is the checkpoint's 40"
 
 # A signal during start-up: the construction of a large mesh takes a while.
 "$spatula" --threads 1 --set "Mesh/Cells along length=960" --set "Mesh/Cells through height=48" \

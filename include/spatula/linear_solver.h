@@ -38,6 +38,13 @@ namespace spatula
 
     void factorize(const dealii::SparseMatrix<double> &K);
 
+    /// The next factorisation pivots afresh, as the first one after a
+    /// resume does: a solver that reuses the pivots of earlier matrices
+    /// (KLU) would otherwise give a resumed run other round-off. The
+    /// factors in hand still serve solves until then.
+    virtual void forget_pivots()
+    {}
+
     /// rhs <- K^{-1} rhs. With `refine`, a solve improved by iterative
     /// refinement where K is nearly singular (path following's bordered
     /// solves at the fold need it); it is off otherwise, since Newton

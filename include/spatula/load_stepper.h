@@ -38,6 +38,12 @@ namespace spatula
       bool               bracketing_snap = false;
       /// |dPi_a/dload| of the last quasi-static step of the stage; none yet.
       double             peel_rate = -1.;
+      /// How far past the last state the growth of du/ds over the last step
+      /// foretells a fold; none (-1) where du/ds did not grow.
+      double             foretold = -1.;
+      /// The same, where it is nearer than the fold the step before
+      /// foretold, as towards a limit point; none (-1) otherwise.
+      double             fold_ahead = -1.;
       unsigned int       cuts      = 0;
       /// The failed steps since the last jump: step size, alpha before.
       std::vector<std::pair<double, double>> failures;
@@ -64,21 +70,35 @@ namespace spatula
       return control.jump_size();
     }
 
-    /**
-     * Classify the attempt of a step of size ds: converged or not, what it
-     * released, whether it lost the load-bearing contact and how far Pi_a
-     * moved. A step that is not accepted is recorded as a failure with
-     * alpha before it.
-     */
-    Verdict classify(const bool   converged,
-                     const double released,
-                     const bool   lost_contact,
-                     const double Pi_a_change,
-                     const double ds,
-                     const double alpha_before);
+    /// What an attempted step came to, as far as the tests of a leap need.
+    struct Outcome
+    {
+      bool   converged = false;
+      /// The energy it released (aJ).
+      double released = 0.;
+      /// The driver's own signs of a leap: lost the load-bearing contact,
+      /// went far from the predictor, or du/ds fell steeply.
+      bool   leapt = false;
+      /// How far Pi_a moved (aJ).
+      double Pi_a_change = 0.;
+      /// |du/ds| at its solution over |du/ds| at the last state.
+      double velocity_ratio = 1.;
+    };
 
-    /// A step was accepted after its iterations, moving Pi_a as given.
-    void accepted(const unsigned int iterations, const double Pi_a_change, const double ds);
+    /**
+     * Classify the attempt of a step of size ds. A step that is not accepted
+     * is recorded as a failure with alpha before it.
+     */
+    Verdict classify(const Outcome &o, const double ds, const double alpha_before);
+
+    /// A step was accepted after its iterations.
+    void accepted(const unsigned int iterations, const Outcome &o, const double ds);
+
+    /// The fold ahead of the last state (-1: none foretold).
+    double fold_ahead() const
+    {
+      return s.fold_ahead;
+    }
 
     /// At an instability: a nearly singular tangent where Newton failed is
     /// a limit point, which may be d. Bracket it with the smallest steps

@@ -80,6 +80,14 @@ namespace spatula
     /// The Jacobian at v, condensed (for checks; solves factorise their own).
     bool jacobian(const dealii::Vector<double> &v, dealii::SparseMatrix<double> &K) const;
 
+    /// The next factorisation pivots afresh (DirectSolver::forget_pivots):
+    /// at the start of each load step, so that a run resumed there gives
+    /// the same round-off as the run that went on.
+    void forget_pivots()
+    {
+      direct_solver->forget_pivots();
+    }
+
     /// Assemble and factorise the tangent at `at`, with the load term of
     /// the stage of `level`.
     void factorize_tangent(const dealii::Vector<double> &at, const Level &level);
