@@ -135,8 +135,14 @@ namespace spatula
               }
             continue;
           }
-        const Vector<double> before = state.u;
-        const auto           c      = balance.judge(v);
+        // How far Newton went from the predictor, against how far the
+        // predictor went (as in displacement control), before the state
+        // moves on.
+        Vector<double> off = v, along = predicted;
+        off -= predicted;
+        along -= state.u;
+        const double departure = off.l2_norm() / along.l2_norm();
+        const auto   c         = balance.judge(v);
         balance.advance(state, v, at, c, false);
         system.factorize_tangent(state.u, state.level);
         system.tangent_velocity(state.velocity);
@@ -156,10 +162,6 @@ namespace spatula
         // from the predictor than the step before: the branch bends ahead
         // (the turn, a pad point about to let go), and a longer step could
         // converge onto another branch.
-        Vector<double> off = v, along = predicted;
-        off -= predicted;
-        along -= before;
-        const double departure = off.l2_norm() / along.l2_norm();
         if (it <= prm.step_control.easy_iterations && departure <= last_departure)
           ds = std::min(ds * prm.step_control.growth_factor, ds_max);
         last_departure = departure;
