@@ -62,7 +62,13 @@ namespace spatula
         // A signal must not wait for hundreds of pseudo steps.
         if (interrupt::requested)
           return false;
-        const Attempt a = system.solve_from(reference, next, c, &reference, 10, true);
+        // A pseudo step that fails is not solved again with the pad points
+        // held on their branches (the active-set fallback of displacement
+        // control): up to 25 held solves, which made 60 % of the Newton work
+        // of the continuation on Type I at 30 deg (accurate preset). A larger
+        // viscosity, the next attempt, shortens the step instead until the
+        // stick/slip states stop switching.
+        const Attempt a = system.solve_from(reference, next, c, &reference, 10);
         iterations += a.newton.iterations;
         if (!a.newton.converged)
           {

@@ -305,7 +305,8 @@ namespace spatula
       {
         std::cerr << "  solve to " << next.parameter() << " viscosity " << c
                   << (attempt.newton.converged ? " converged" : " failed") << " ("
-                  << attempt.newton.message << "):";
+                  << attempt.newton.message << ", " << attempt.newton.iterations
+                  << " iterations):";
         for (const double r : attempt.newton.residual_history)
           std::cerr << ' ' << r;
         std::cerr << std::endl;

@@ -59,6 +59,67 @@ namespace spatula
   }
 
   template <int dim>
+  bool ArcLengthTracer<dim>::arc_step(const double    ds,
+                                      Vector<double> &v,
+                                      Level          &at,
+                                      Vector<double> &predicted,
+                                      unsigned int   &it)
+  {
+    const auto adhesion_energy_along = [&](const double along) {
+      Vector<double> x = state.u;
+      x.add(along, state.velocity);
+      return balance.adhesion_energy(system.pad_positions(x));
+    };
+    // Forward is where the peel front advances: along the tangent,
+    // the way in which the adhesion energy rises. (Which way the last
+    // step went is no guide: at the turning point the friction states
+    // change, and with them the tangent, which can then point back
+    // onto the unloading path with its reversed friction.)
+    const double eps   = 1e-3 * ds / state.velocity.l2_norm();
+    const double sign  = adhesion_energy_along(eps) < adhesion_energy_along(-eps) ? -1. : 1.;
+    const double scale = sign * ds / state.velocity.l2_norm();
+    at                 = state.level;
+    at.ubar += scale;
+    v = state.u;
+    v.add(scale, state.velocity);
+    system.set_grip_values(v, at);
+    predicted                = v;
+    const Level predicted_at = at;
+
+    it             = 0;
+    bool converged = arc_newton(v, at, ds, it);
+    // As in displacement control: stick/slip switching can make Newton
+    // cycle.
+    if (!converged)
+      {
+        v                  = predicted;
+        at                 = predicted_at;
+        unsigned int spent = 0;
+        converged          = system.settle_branches(v,
+                                           [&](Vector<double> &x) {
+                                             const bool ok = arc_newton(x, at, ds, spent);
+                                             it += spent;
+                                             return ok;
+                                           }) &&
+                    arc_newton(v, at, ds, spent);
+        it += spent;
+      }
+    // The arc |u - u_n| = ds meets the branch behind the state too;
+    // Newton from a predictor that stick/slip switching has made poor
+    // can end there, on the way back (Type I at 60 deg: 28 steps in
+    // which the pull rose again and Pi_a fell, 14 iterations each).
+    // Only a point ahead, on the predictor's side, is the next one.
+    if (converged)
+      {
+        Vector<double> moved = v, ahead = predicted;
+        moved -= state.u;
+        ahead -= state.u;
+        converged = (moved * ahead) > 0.;
+      }
+    return converged;
+  }
+
+  template <int dim>
   void ArcLengthTracer<dim>::trace(const ConvergedState<dim> &from,
                                    const double               ubar_d,
                                    HistoryWriter             &out)
@@ -71,11 +132,6 @@ namespace spatula
     system.factorize_tangent(state.u, state.level);
     system.tangent_velocity(state.velocity);
 
-    const auto adhesion_energy_along = [&](const double along) {
-      Vector<double> x = state.u;
-      x.add(along, state.velocity);
-      return balance.adhesion_energy(system.pad_positions(x));
-    };
     double         ds     = pf.arc_step * state.velocity.l2_norm();
     const double   ds_max = 20. * ds, ds_min = 1e-4 * ds;
     Vector<double> v;
@@ -90,40 +146,10 @@ namespace spatula
             end = "a signal";
             break;
           }
-        // Forward is where the peel front advances: along the tangent,
-        // the way in which the adhesion energy rises. (Which way the last
-        // step went is no guide: at the turning point the friction states
-        // change, and with them the tangent, which can then point back
-        // onto the unloading path with its reversed friction.)
-        const double eps   = 1e-3 * ds / state.velocity.l2_norm();
-        const double sign  = adhesion_energy_along(eps) < adhesion_energy_along(-eps) ? -1. : 1.;
-        const double scale = sign * ds / state.velocity.l2_norm();
-        Level        at    = state.level;
-        at.ubar += scale;
-        v = state.u;
-        v.add(scale, state.velocity);
-        system.set_grip_values(v, at);
-        const Vector<double> predicted    = v;
-        const Level          predicted_at = at;
-
-        unsigned int it        = 0;
-        bool         converged = arc_newton(v, at, ds, it);
-        // As in displacement control: stick/slip switching can make Newton
-        // cycle.
-        if (!converged)
-          {
-            v                  = predicted;
-            at                 = predicted_at;
-            unsigned int spent = 0;
-            converged          = system.settle_branches(v,
-                                               [&](Vector<double> &x) {
-                                                 const bool ok = arc_newton(x, at, ds, spent);
-                                                 it += spent;
-                                                 return ok;
-                                               }) &&
-                        arc_newton(v, at, ds, spent);
-            it += spent;
-          }
+        Vector<double> predicted;
+        Level          at;
+        unsigned int   it        = 0;
+        const bool     converged = arc_step(ds, v, at, predicted, it);
         iterations += it;
         if (!converged)
           {

@@ -38,6 +38,15 @@ namespace spatula
     /// its load level `at` are the start and, converged, the solution.
     bool arc_newton(dealii::Vector<double> &v, Level &at, const double ds, unsigned int &it);
 
+    /// One arc step of length ds from the state: predictor along the
+    /// tangent (into `predicted`), Newton, the active-set fallback; true if
+    /// it converged to a point ahead of the state.
+    bool arc_step(const double            ds,
+                  dealii::Vector<double> &v,
+                  Level                  &at,
+                  dealii::Vector<double> &predicted,
+                  unsigned int           &it);
+
     const AllParameters      &prm;
     NonlinearProblem<dim>    &system;
     const EnergyBalance<dim> &balance;
