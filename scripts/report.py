@@ -254,6 +254,17 @@ def main():
                 ax.set_xlabel("angle [°]")
                 ax.legend(fontsize=7)
             axes[0].set_ylabel("α* [°]")
+            md += ["", "How each α\\* of the thickness study came about (the columns of the "
+                   "mechanism table above; an α\\* near 90° with less than 1 nm of contact "
+                   "at d is the snap of the last pad point, and the last column is then what "
+                   "the load-carrying peel reached):", "",
+                   "| type, h (nm) | angle (°) | α\\* (°) | mechanism | F_res at d (nN) "
+                   "| contact at d (nm) | Π_a/Π_a0 at d | F after / F at d | earlier jumps "
+                   "| pad slides | largest α from c to d with ≥ 1 nm of contact (°) |",
+                   "|---|---|---|---|---|---|---|---|---|---|---|"]
+            for kind, h in sorted(series):
+                for a, r in sorted(series[(kind, h)].items()):
+                    md.append(mechanism_row(f"{kind}, {h:g}", a, r))
             md += [""]
             for kind in ("I", "III"):
                 means, widths = [], []

@@ -34,9 +34,20 @@ for k, v in json.load(sys.stdin)['Mesh'].items():
   *) echo "study: unknown preset '$preset' (default, fast, accurate or p1)"; exit 2 ;;
 esac
 results=results/study-$preset
+# A sweep with a file of its own for the preset (thickness-accurate.json:
+# the preset's mesh with as many cells through each thickness as its cells
+# are tall at h = 10 nm) runs as that file says, without the preset's mesh
+# entries, which would set one number of cells through every thickness.
 sweeps=()
+own=()
 for name in "${@:-angles thickness shaft}"; do
-  for n in $name; do sweeps+=("parameters/sweeps/$n.json"); done
+  for n in $name; do
+    if [ -f "parameters/sweeps/$n-$preset.json" ]; then
+      own+=("parameters/sweeps/$n-$preset.json")
+    else
+      sweeps+=("parameters/sweeps/$n.json")
+    fi
+  done
 done
 
 # Longest scenes first, timed by the fast preset's study if it ran: the last
@@ -46,6 +57,11 @@ if [ "$preset" != fast ] && [ -d results/study-fast ]; then
   order=(--order-from results/study-fast)
 fi
 start=$(date +%s)
-python3 scripts/sweep.py "${mesh[@]}" "${order[@]}" --output "$results" "${sweeps[@]}"
+if [ ${#sweeps[@]} -gt 0 ]; then
+  python3 scripts/sweep.py "${mesh[@]}" "${order[@]}" --output "$results" "${sweeps[@]}"
+fi
+if [ ${#own[@]} -gt 0 ]; then
+  python3 scripts/sweep.py "${order[@]}" --output "$results" "${own[@]}"
+fi
 /usr/bin/python3 scripts/report.py --results "$results" --out doc \
   --note "$note Study run by scripts/study.sh --preset $preset $*; sweep wall time $(( $(date +%s) - start )) s on $(nproc) cores."
