@@ -62,13 +62,12 @@ namespace spatula
         // A signal must not wait for hundreds of pseudo steps.
         if (interrupt::requested)
           return false;
-        // A pseudo step that fails is not solved again with the pad points
-        // held on their branches (the active-set fallback of displacement
-        // control): up to 25 held solves, which made 60 % of the Newton work
-        // of the continuation on Type I at 30 deg (accurate preset). A larger
-        // viscosity, the next attempt, shortens the step instead until the
-        // stick/slip states stop switching.
-        const Attempt a = system.solve_from(reference, next, c, &reference, 10);
+        // A pseudo step that fails is solved again with the pad points held
+        // on their branches. Without that, a larger viscosity alone did not
+        // pass the limit points at which Types II and III re-attach (55-75
+        // deg on the accurate mesh): stick/slip switching made every
+        // viscosity fail.
+        const Attempt a = system.solve_from(reference, next, c, &reference, 10, true);
         iterations += a.newton.iterations;
         if (!a.newton.converged)
           {

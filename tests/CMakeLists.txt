@@ -34,6 +34,11 @@ add_test(NAME spatula/fuzz
 add_test(NAME spatula/path_following
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/path_following.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})
 
+# Type III at 60 degrees on the accurate mesh: re-attached after the first
+# limit point, d at the later snap-off.
+add_test(NAME spatula/reattachment
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/reattachment.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})
+
 # Write failures, damaged checkpoints, early signals, busy directories.
 add_test(NAME spatula/faults
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults.sh $<TARGET_FILE:spatula> ${CMAKE_SOURCE_DIR})
