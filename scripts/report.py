@@ -148,10 +148,7 @@ def main():
                "(re-attaching or shortening it), and whether the pad slides as a whole at d. "
                "`peeled_off`: stable to the last pad point, no α\\*; the largest α after c "
                "is given instead.", "",
-               "| type | angle (°) | α\\* (°) | mechanism | F_res at d (nN) | contact at d (nm) "
-               "| Π_a/Π_a0 at d | F after / F at d | earlier jumps | pad slides "
-               "| largest α from c to d with ≥ 1 nm of contact (°) |",
-               "|---|---|---|---|---|---|---|---|---|---|---|"]
+               mechanism_header("type")]
         for k in ("I", "II", "III"):
             for a, r in sorted(types.get(k, {}).items()):
                 md.append(mechanism_row(k, a, r))
@@ -258,10 +255,7 @@ def main():
                    "mechanism table above; an α\\* near 90° with less than 1 nm of contact "
                    "at d is the snap of the last pad point, and the last column is then what "
                    "the load-carrying peel reached):", "",
-                   "| type, h (nm) | angle (°) | α\\* (°) | mechanism | F_res at d (nN) "
-                   "| contact at d (nm) | Π_a/Π_a0 at d | F after / F at d | earlier jumps "
-                   "| pad slides | largest α from c to d with ≥ 1 nm of contact (°) |",
-                   "|---|---|---|---|---|---|---|---|---|---|---|"]
+                   mechanism_header("type, h (nm)")]
             for kind, h in sorted(series):
                 for a, r in sorted(series[(kind, h)].items()):
                     md.append(mechanism_row(f"{kind}, {h:g}", a, r))
@@ -375,6 +369,14 @@ def main():
     with open(os.path.join(args.out, "results.md"), "w") as f:
         f.write("\n".join(md))
     print(f"report: wrote {os.path.join(args.out, 'results.md')} and figures in {figures}")
+
+
+def mechanism_header(first):
+    """The header of the mechanism table, whose rows mechanism_row writes."""
+    return (f"| {first} | angle (°) | α\\* (°) | mechanism | F_res at d (nN) "
+            "| contact at d (nm) | Π_a/Π_a0 at d | F after / F at d | earlier jumps "
+            "| pad slides | largest α from c to d with ≥ 1 nm of contact (°) |\n"
+            "|---|---|---|---|---|---|---|---|---|---|---|")
 
 
 def mechanism_row(kind, angle, run):

@@ -64,7 +64,7 @@ namespace spatula
           return false;
         // A pseudo step that fails is solved again with the pad points held
         // on their branches. Without that, a larger viscosity alone did not
-        // pass the limit points at which Types II and III re-attach (55-75
+        // pass the limit points at which Types II and III re-attach (60-75
         // deg on the accurate mesh): stick/slip switching made every
         // viscosity fail.
         const Attempt a = system.solve_from(reference, next, c, &reference, 10, true);

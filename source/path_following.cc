@@ -62,8 +62,8 @@ namespace spatula
   bool ArcLengthTracer<dim>::arc_step(const double    ds,
                                       Vector<double> &v,
                                       Level          &at,
-                                      Vector<double> &predicted,
-                                      unsigned int   &it)
+                                      unsigned int   &it,
+                                      double         &departure)
   {
     const auto adhesion_energy_along = [&](const double along) {
       Vector<double> x = state.u;
@@ -83,8 +83,8 @@ namespace spatula
     v = state.u;
     v.add(scale, state.velocity);
     system.set_grip_values(v, at);
-    predicted                = v;
-    const Level predicted_at = at;
+    const Vector<double> predicted    = v;
+    const Level          predicted_at = at;
 
     it             = 0;
     bool converged = arc_newton(v, at, ds, it);
@@ -109,14 +109,16 @@ namespace spatula
     // can end there, on the way back (Type I at 60 deg: 28 steps in
     // which the pull rose again and Pi_a fell, 14 iterations each).
     // Only a point ahead, on the predictor's side, is the next one.
-    if (converged)
-      {
-        Vector<double> moved = v, ahead = predicted;
-        moved -= state.u;
-        ahead -= state.u;
-        converged = (moved * ahead) > 0.;
-      }
-    return converged;
+    if (!converged)
+      return false;
+    Vector<double> off = v, along = predicted;
+    off -= predicted;
+    along -= state.u;
+    // How far Newton went from the predictor, against how far the
+    // predictor went (as in displacement control).
+    departure = off.l2_norm() / along.l2_norm();
+    // off + along is the move from the state.
+    return (off * along) + (along * along) > 0.;
   }
 
   template <int dim>
@@ -146,10 +148,10 @@ namespace spatula
             end = "a signal";
             break;
           }
-        Vector<double> predicted;
-        Level          at;
-        unsigned int   it        = 0;
-        const bool     converged = arc_step(ds, v, at, predicted, it);
+        Level        at;
+        unsigned int it        = 0;
+        double       departure = 0.;
+        const bool   converged = arc_step(ds, v, at, it, departure);
         iterations += it;
         if (!converged)
           {
@@ -161,14 +163,7 @@ namespace spatula
               }
             continue;
           }
-        // How far Newton went from the predictor, against how far the
-        // predictor went (as in displacement control), before the state
-        // moves on.
-        Vector<double> off = v, along = predicted;
-        off -= predicted;
-        along -= state.u;
-        const double departure = off.l2_norm() / along.l2_norm();
-        const auto   c         = balance.judge(v);
+        const auto c = balance.judge(v);
         balance.advance(state, v, at, c, false);
         system.factorize_tangent(state.u, state.level);
         system.tangent_velocity(state.velocity);

@@ -39,13 +39,14 @@ namespace spatula
     bool arc_newton(dealii::Vector<double> &v, Level &at, const double ds, unsigned int &it);
 
     /// One arc step of length ds from the state: predictor along the
-    /// tangent (into `predicted`), Newton, the active-set fallback; true if
-    /// it converged to a point ahead of the state.
+    /// tangent, Newton, the active-set fallback; true if it converged to a
+    /// point ahead of the state, with Newton's departure from the predictor
+    /// (relative to the predictor's move).
     bool arc_step(const double            ds,
                   dealii::Vector<double> &v,
                   Level                  &at,
-                  dealii::Vector<double> &predicted,
-                  unsigned int           &it);
+                  unsigned int           &it,
+                  double                 &departure);
 
     const AllParameters      &prm;
     NonlinearProblem<dim>    &system;
