@@ -155,6 +155,22 @@ namespace spatula
   }
 
   template <int dim>
+  void PeelingProblem<dim>::settle()
+  {
+    if (!unsettled)
+      return;
+    unsettled = false;
+    if (solve_again())
+      // The states of the old mesh are gone; path following starts at the
+      // latest from here.
+      remember_for_path_following();
+    else if (prm.output.verbose)
+      std::cout << "      note: the last converged state does not converge again on the "
+                   "new mesh; the step goes on from it"
+                << std::endl;
+  }
+
+  template <int dim>
   bool PeelingProblem<dim>::solve_again()
   {
     const Attempt a = nonlinear.solve_from(state.u, state.level, 0., nullptr, 0, true);
@@ -173,5 +189,6 @@ namespace spatula
                                                        std::vector<double> *);
   template bool PeelingProblem<2>::follow_front(const Vector<double> &,
                                                 const std::vector<Vector<double> *> &);
+  template void PeelingProblem<2>::settle();
   template bool PeelingProblem<2>::solve_again();
 } // namespace spatula

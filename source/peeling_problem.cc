@@ -243,10 +243,12 @@ namespace spatula
                 return false;
               break;
             case LoadStepper::Verdict::cut:
+              settle();
               ++summary.n_step_cuts;
               summary.n_failed_iterations += attempt.newton.iterations;
               break;
             case LoadStepper::Verdict::instability:
+              settle();
               ++summary.n_step_cuts;
               summary.n_failed_iterations += attempt.newton.iterations;
               if (!pass_instability(stepper, attempt, candidate, ds))
@@ -333,15 +335,13 @@ namespace spatula
     steps_since_check = 0;
     if (!follow_front(attempt.u, {&attempt.u}))
       return attempt;
-    // On the mesh that follows the front the same step is solved again.
-    if (solve_again())
-      // The states of the old mesh are gone; path following starts at the
-      // latest from here.
-      remember_for_path_following();
-    else if (prm.output.verbose)
-      std::cout << "      note: the last converged state does not converge again on the "
-                   "new mesh; the step goes on from it"
-                << std::endl;
+    // On the mesh that follows the front the same step is solved again,
+    // from its carried attempt and the histories carried from the converged
+    // state. That state itself is solved again on the new mesh only if the
+    // step is not accepted (settle()): at its own load every slipping point
+    // lies on its friction cone with no increment to decide its branch, and
+    // semi-smooth Newton wandered there for 7-10 iterations at each change.
+    unsettled = true;
     const unsigned int before = attempt.newton.iterations;
     attempt = nonlinear.solve_from(attempt.u, next, 0., nullptr, 0, last_resort);
     attempt.newton.iterations += before;
@@ -497,6 +497,7 @@ namespace spatula
   {
     // The predictor of the next step uses the tangent Newton converged
     // with, before the history moves on.
+    unsettled = false;
     if (attempt.newton.jacobian_setups == 0)
       nonlinear.factorize_tangent(attempt.u, next);
     nonlinear.tangent_velocity(state.velocity);

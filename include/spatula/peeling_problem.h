@@ -126,6 +126,10 @@ namespace spatula
     /// Solve one step of size ds to `next`; with adaptive refinement the
     /// mesh may follow the front first, and the step is then solved again.
     Attempt solve_step(const Level &next, const double ds, const bool last_resort);
+    /// If the mesh changed since the converged state was accepted: solve
+    /// that state again on the new mesh (solve_again()), so that a step cut
+    /// after the change starts from an equilibrium of the mesh it is on.
+    void settle();
     /// The instability between the converged state and `next` (Newton
     /// failed or leapt at the smallest size allowed): bracket it, pass it by
     /// continuation, record it. False when the run ends there.
@@ -204,6 +208,9 @@ namespace spatula
     std::unique_ptr<FrontRefinement<dim>> refinement;
     std::vector<std::vector<char>>        mesh_changes;
     unsigned int                          steps_since_check = 0;
+    /// The mesh changed after the converged state was accepted, and that
+    /// state was carried over but not solved again (settle()).
+    bool                                  unsettled = false;
     unsigned int                          last_checkpoint   = 0;
     /// A write failed: the run ended there (its checkpoint is kept).
     bool                                  output_failed = false;
