@@ -8,80 +8,6 @@ namespace spatula
 {
   using namespace dealii;
 
-  namespace
-  {
-    /**
-     * The artificial viscosity of the pseudo steps. It sets how far a
-     * pseudo step moves: it aims at a fixed stride, so that slow creep
-     * speeds up and the snap itself is resolved; its share of the tangent
-     * keeps the viscous problem well posed where the strip is unstable.
-     * Below a viscosity that just failed it would fail again; that memory
-     * fades as the strip moves on.
-     *
-     * A pseudo step that fails is tried again at four times the viscosity,
-     * with plain Newton (at most 10 iterations). Only where that fails up
-     * to the largest viscosity, or converges only where the strip barely
-     * moves (a crawl that would use up the pseudo steps), are failed pseudo
-     * steps solved again with the pad points held on their branches, from
-     * then on to the end of the pass, restarting at the viscosity where the
-     * failures began. Without the held solves no viscosity passed the limit
-     * points at which Types II and III re-attach (60-75 deg on the accurate
-     * mesh): stick/slip switching made every viscosity fail. With them at
-     * every failure, the first pseudo step past a limit point spent about
-     * 100 iterations at each of the viscosities too small to pass it
-     * (doc/performance.md).
-     */
-    class Viscosity
-    {
-    public:
-      Viscosity(const double initial, const double largest)
-        : c(initial)
-        , largest(largest)
-      {}
-      double value() const { return c; }
-      /// Whether failed pseudo steps are solved again with held branches.
-      bool hold() const { return held; }
-      /// A pseudo step failed; false if no viscosity is left to try.
-      bool failed()
-      {
-        if (streak_start == 0.)
-          {
-            streak_start  = c;
-            failed_before = failed_at;
-          }
-        failed_at = c;
-        c *= 4.;
-        if (c <= largest)
-          return true;
-        if (held)
-          return false;
-        restart_held();
-        return true;
-      }
-      /// A pseudo step converged and moved the strip by `moved` (max norm),
-      /// where `stride` was wanted.
-      void converged(const double moved, const double stride)
-      {
-        const bool after_failures = streak_start > 0.;
-        c = std::max(c * std::clamp(moved / stride, 0.1, 4.), 2. * failed_at);
-        failed_at *= 0.5;
-        if (!held && after_failures && moved < 1e-2 * stride)
-          restart_held();
-        streak_start = 0.;
-      }
-
-    private:
-      void restart_held()
-      {
-        held      = true;
-        c         = streak_start;
-        failed_at = failed_before;
-      }
-      double c, largest, failed_at = 0., streak_start = 0., failed_before = 0.;
-      bool   held = false;
-    };
-  } // namespace
-
   template <int dim>
   PseudoTransientContinuation<dim>::PseudoTransientContinuation(const AllParameters      &prm,
                                                                 NonlinearProblem<dim>    &system,
@@ -103,7 +29,7 @@ namespace spatula
   {
     system.set_damping();
     const auto    &cp = prm.continuation;
-    Viscosity      c(cp.initial_viscosity, 1e6 * cp.initial_viscosity);
+    double         c  = cp.initial_viscosity;
     const double   w  = prm.geometry.width;
     Vector<double> reference = state.u;
     system.set_grip_values(reference, next);
@@ -129,25 +55,31 @@ namespace spatula
     const unsigned int n = state.u.size();
     Vector<double>     f_previous(n), f_now(n), du(n);
     unsigned int       since_try = 0;
-    double             farthest = 0., stride = pseudo_length;
+    double             farthest = 0., failed_at = 0., stride = pseudo_length;
 
     for (jump.pseudo_steps = 0; jump.pseudo_steps < cp.max_pseudo_steps; ++jump.pseudo_steps)
       {
         // A signal must not wait for hundreds of pseudo steps.
         if (interrupt::requested)
           return false;
-        const Attempt a =
-          system.solve_from(reference, next, c.value(), &reference, 10, c.hold());
+        // A pseudo step that fails is solved again with the pad points held
+        // on their branches. Without that, a larger viscosity alone did not
+        // pass the limit points at which Types II and III re-attach (60-75
+        // deg on the accurate mesh): stick/slip switching made every
+        // viscosity fail.
+        const Attempt a = system.solve_from(reference, next, c, &reference, 10, true);
         iterations += a.newton.iterations;
         if (!a.newton.converged)
           {
-            if (!c.failed())
+            failed_at = c;
+            c *= 4.;
+            if (c > 1e6 * cp.initial_viscosity)
               return false;
             continue;
           }
         const auto &D = system.viscous_diagonal();
         for (unsigned int i = 0; i < n; ++i)
-          f_now(i) = c.value() * D(i) * (a.u(i) - reference(i));
+          f_now(i) = c * D(i) * (a.u(i) - reference(i));
         du = a.u;
         du -= state.u;
         jump.viscous_work += w * 0.5 * ((f_previous * du) + (f_now * du));
@@ -157,19 +89,25 @@ namespace spatula
         reference          = a.u;
         const double moved = du.linfty_norm();
 
-        // Once no pad point is in contact, what is left is the spring-back
-        // of the strip; a soft one (E / 100, stretched threefold) springs
-        // back hundreds of nm, so the stride doubles each pseudo step from
-        // then on.
+        // The viscosity sets how far a pseudo step moves: aim at a fixed
+        // stride, so that slow creep speeds up and the snap itself is
+        // resolved; its share of the tangent keeps the viscous problem
+        // well posed where the strip is unstable. Once no pad point is in
+        // contact, what is left is the spring-back of the strip; a soft one (E / 100,
+        // stretched threefold) springs back hundreds of nm, so the stride
+        // doubles each pseudo step from then on. Below a viscosity that
+        // just failed it would fail again; that memory fades as the strip
+        // moves on.
         farthest = std::max(farthest, moved);
         const bool free = now.contact_length == 0.;
         stride          = free ? std::min(2. * stride, 64. * pseudo_length) : pseudo_length;
-        c.converged(moved, stride);
+        c        = std::max(c * std::clamp(moved / stride, 0.1, 4.), 2. * failed_at);
+        failed_at *= 0.5;
         // A line after the first pseudo step says that a continuation runs
         // (and lets a test signal one in the middle), then one every 25.
         if (prm.output.verbose && (jump.pseudo_steps == 0 || (jump.pseudo_steps + 1) % 25 == 0))
           std::cout << "      continuation towards ubar " << next.ubar << ": pseudo step "
-                    << jump.pseudo_steps + 1 << ", viscosity " << c.value() << ", moved " << moved
+                    << jump.pseudo_steps + 1 << ", viscosity " << c << ", moved " << moved
                     << " nm" << (free ? ", no contact left" : "") << std::endl;
 
         // Plain Newton once the strip has come to rest, or now and then, or
