@@ -495,9 +495,10 @@ namespace spatula
                                    const unsigned int cuts,
                                    const bool         jump)
   {
+    // The accepted state is an equilibrium of the mesh it is on.
+    unsettled = false;
     // The predictor of the next step uses the tangent Newton converged
     // with, before the history moves on.
-    unsettled = false;
     if (attempt.newton.jacobian_setups == 0)
       nonlinear.factorize_tangent(attempt.u, next);
     nonlinear.tangent_velocity(state.velocity);

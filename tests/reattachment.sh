@@ -18,7 +18,7 @@ s = json.load(open(sys.argv[1]))
 failed = False
 def check(ok, text):
     global failed
-    print(("OK    " if ok else "FAILED") + " " + text)
+    print(("OK     " if ok else "FAILED ") + text)
     failed = failed or not ok
 check(s["status"] == "detached", "detaches (status %s)" % s["status"])
 jumps = [j for j in s.get("instabilities", []) if j["kind"] != "solver failure"]
