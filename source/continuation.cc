@@ -56,6 +56,7 @@ namespace spatula
     Vector<double>     f_previous(n), f_now(n), du(n);
     unsigned int       since_try = 0;
     double             farthest = 0., failed_at = 0., stride = pseudo_length;
+    bool               started = false, searched = false;
 
     for (jump.pseudo_steps = 0; jump.pseudo_steps < cp.max_pseudo_steps; ++jump.pseudo_steps)
       {
@@ -66,17 +67,31 @@ namespace spatula
         // on their branches. Without that, a larger viscosity alone did not
         // pass the limit points at which Types II and III re-attach (60-75
         // deg on the accurate mesh): stick/slip switching made every
-        // viscosity fail.
-        const Attempt a = system.solve_from(reference, next, c, &reference, 10, true);
+        // viscosity fail. The first pseudo step is the exception once it
+        // has failed at the initial viscosity: from there on it only looks
+        // for a viscosity large enough to start the flow, and the held
+        // retries of that search failed as well, at 60-130 iterations each
+        // (Type I, 30 deg, 2 nm refinement band: at eight viscosities before
+        // the one that converged). Should plain Newton find none, the search
+        // runs again held.
+        const bool    held = started || searched || c == cp.initial_viscosity;
+        const Attempt a    = system.solve_from(reference, next, c, &reference, 10, held);
         iterations += a.newton.iterations;
         if (!a.newton.converged)
           {
             failed_at = c;
             c *= 4.;
             if (c > 1e6 * cp.initial_viscosity)
-              return false;
+              {
+                if (started || searched)
+                  return false;
+                searched  = true;
+                c         = 4. * cp.initial_viscosity;
+                failed_at = 0.;
+              }
             continue;
           }
+        started = true;
         const auto &D = system.viscous_diagonal();
         for (unsigned int i = 0; i < n; ++i)
           f_now(i) = c * D(i) * (a.u(i) - reference(i));
