@@ -8,6 +8,29 @@ namespace spatula
 {
   using namespace dealii;
 
+  namespace
+  {
+    /// u moved by `length` (max norm) along `mode`, against the residual;
+    /// u is left as it is where a residual cannot be evaluated.
+    template <int dim>
+    void push_downhill(NonlinearProblem<dim>               &system,
+                       const typename LoadPath<dim>::Level &next,
+                       const Vector<double>                &mode,
+                       const double                         length,
+                       Vector<double>                      &u)
+    {
+      Vector<double> R;
+      if (!system.constrained_residual(u, R))
+        return;
+      Vector<double> pushed = u;
+      pushed.add(((R * mode) > 0 ? -1. : 1.) * length / mode.linfty_norm(), mode);
+      system.constraints().distribute(pushed);
+      system.set_grip_values(pushed, next);
+      if (system.residual(pushed, R))
+        u = pushed;
+    }
+  } // namespace
+
   template <int dim>
   PseudoTransientContinuation<dim>::PseudoTransientContinuation(const AllParameters      &prm,
                                                                 NonlinearProblem<dim>    &system,
@@ -39,19 +62,7 @@ namespace spatula
     // Past a limit point the strip sits near a saddle, from which pseudo time
     // escapes only slowly; start it off along the softest mode, downhill.
     if (jump.limit_point())
-      {
-        Vector<double> R;
-        if (system.constrained_residual(reference, R))
-          {
-            const double   scale  = cp.initial_push * pseudo_length / unstable_mode.linfty_norm();
-            Vector<double> pushed = reference;
-            pushed.add(((R * unstable_mode) > 0 ? -1. : 1.) * scale, unstable_mode);
-            system.constraints().distribute(pushed);
-            system.set_grip_values(pushed, next);
-            if (system.residual(pushed, R))
-              reference = pushed;
-          }
-      }
+      push_downhill(system, next, unstable_mode, cp.initial_push * pseudo_length, reference);
     const unsigned int n = state.u.size();
     Vector<double>     f_previous(n), f_now(n), du(n);
     unsigned int       since_try = 0;

@@ -2,6 +2,7 @@
 
 #include <spatula/nonlinear_problem.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
 #include <random>
@@ -217,9 +218,18 @@ namespace spatula
     // slip from one iteration to the next. Then hold every point on its
     // branch, solve that smooth problem, and update the branches from the
     // solution until they no longer change (an active-set iteration).
+    const auto same = [](const HeldBranches &a, const HeldBranches &b) {
+      for (unsigned int e = 0; e < a.size(); ++e)
+        for (unsigned int q = 0; q < a[e].size(); ++q)
+          if (a[e][q].state != b[e][q].state ||
+              (a[e][q].state == ContactState::slip && a[e][q].direction != b[e][q].direction))
+            return false;
+      return true;
+    };
     HeldBranches branches = effects.branches(state.history, assembly.pad_positions(v));
     if (branches.empty())
       return false;
+    std::vector<HeldBranches> tried;
     for (unsigned int k = 0; k < prm.solver.active_set_iterations; ++k)
       {
         held                 = &branches;
@@ -227,16 +237,19 @@ namespace spatula
         held                 = nullptr;
         if (!converged)
           return false;
-        const auto now     = effects.branches(state.history, assembly.pad_positions(v));
-        bool       changed = false;
-        for (unsigned int e = 0; e < now.size(); ++e)
-          for (unsigned int q = 0; q < now[e].size(); ++q)
-            changed = changed || now[e][q].state != branches[e][q].state ||
-                      (now[e][q].state == ContactState::slip &&
-                       now[e][q].direction != branches[e][q].direction);
-        if (!changed)
+        auto now = effects.branches(state.history, assembly.pad_positions(v));
+        if (same(now, branches))
           return true;
-        branches = now;
+        // Branches held before give the solution they gave then, and the
+        // iteration goes round the same cycle again.
+        tried.push_back(std::move(branches));
+        if (std::any_of(tried.begin(), tried.end(), [&](const auto &b) { return same(now, b); }))
+          {
+            if (debug)
+              std::cerr << "  held branches cycle after " << k + 1 << " solves" << std::endl;
+            return false;
+          }
+        branches = std::move(now);
       }
     return false;
   }

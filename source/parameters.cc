@@ -928,7 +928,8 @@ namespace spatula
         "When Newton fails with friction on at a step that may not be cut any "
         "further, the step is solved again with every pad point held on its "
         "stick/slip branch and the branches updated from the solution, up to "
-        "this many times (0 = never), before it counts as an instability.");
+        "this many times (0 = never) or until they return to a set held "
+        "before (a cycle), before it counts as an instability.");
       prm.leave_subsection();
     }
 
