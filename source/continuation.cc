@@ -84,7 +84,8 @@ namespace spatula
         // retries of that search failed as well, at 60-130 iterations each
         // (Type I, 30 deg, 2 nm refinement band: at eight viscosities before
         // the one that converged). Should plain Newton find none, the search
-        // runs again held.
+        // runs again held, from four times the initial viscosity, where the
+        // held solve had failed.
         const bool    held = started || searched || c == cp.initial_viscosity;
         const Attempt a    = system.solve_from(reference, next, c, &reference, 10, held);
         iterations += a.newton.iterations;
@@ -98,7 +99,7 @@ namespace spatula
                   return false;
                 searched  = true;
                 c         = 4. * cp.initial_viscosity;
-                failed_at = 0.;
+                failed_at = cp.initial_viscosity;
               }
             continue;
           }
