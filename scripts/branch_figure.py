@@ -1,10 +1,14 @@
 #!/usr/bin/python3
-"""Figure of a traced snap-off branch: F_res, alpha and Pi_a/Pi_a0 against the
-pull, displacement control (history.csv) against path following (branch.csv).
+"""Figure of traced branches: F_res, the contact length and alpha against the
+pull, displacement control (history.csv of the first run) against path
+following (branch.csv of each run), with the first run's instabilities (limit
+points and jumps) drawn from the state before to the state it landed on.
 
-    scripts/branch_figure.py RUN_DIRECTORY OUT.png
+    scripts/branch_figure.py RUN_DIRECTORY [RUN_DIRECTORY ...] OUT.png
 
-RUN_DIRECTORY is the Output/Directory of a run with Path following/Enabled.
+Each RUN_DIRECTORY is the Output/Directory of a run with Path following/Enabled
+of the same scene; they may differ in where the branch starts and in the
+friction along it (each branch is labelled with both).
 """
 import csv
 import json
@@ -21,30 +25,63 @@ def read(path):
     return [{k: float(v) for k, v in r.items()} for r in csv.DictReader(open(path))]
 
 
+def title(summary):
+    p = summary["parameters"]
+    loading, mesh, pf = p["Loading"], p["Mesh"], p["Path following"]
+    kind = loading["Type"]
+    angle = (f"{loading['Peeling angle']} deg" if kind == "I" else
+             f"theta_sh = {loading['Shaft angle']} deg")
+    return (f"Type {kind} at {angle} ({mesh['Cells along length']} x "
+            f"{mesh['Cells through height']} cells of degree {mesh['Polynomial degree']}): "
+            f"branches through the {pf['Through']}")
+
+
+def label(summary, branch):
+    pf = summary["parameters"]["Path following"]
+    return (f"path following from {branch[0]['ubar_nm']:.2f} nm, friction: "
+            f"{pf.get('Friction along the branch', 'return map')}")
+
+
 def main():
-    if len(sys.argv) != 3:
+    if len(sys.argv) < 3:
         sys.exit(__doc__)
-    run, out = sys.argv[1:]
-    history, branch = read(os.path.join(run, "history.csv")), read(os.path.join(run, "branch.csv"))
-    summary = json.load(open(os.path.join(run, "summary.json")))
-    Pi_a0 = summary["Pi_a0_aJ"]
+    runs, out = sys.argv[1:-1], sys.argv[-1]
+    summaries = [json.load(open(os.path.join(r, "summary.json"))) for r in runs]
+    branches = [read(os.path.join(r, "branch.csv")) for r in runs]
+    history, summary = read(os.path.join(runs[0], "history.csv")), summaries[0]
     d = summary["points"]["d"]
-    low = branch[0]["ubar_nm"] - 0.5
-    shown = [h for h in history if h["ubar_nm"] >= low]
-    fig, axes = plt.subplots(1, 3, figsize=(13, 3.8))
-    for ax, key, label, scale in ((axes[0], "F_res_nN", "F_res (nN)", 1.),
-                                  (axes[1], "alpha_deg", "alpha (deg)", 1.),
-                                  (axes[2], "Pi_a_aJ", "Pi_a / Pi_a0", 1. / Pi_a0)):
-        ax.plot([b["ubar_nm"] for b in branch], [b[key] * scale for b in branch], "-",
-                color="C1", label="path following (branch.csv)")
-        ax.plot([h["ubar_nm"] for h in shown], [h[key] * scale for h in shown], "o--",
-                color="C0", ms=4, label="displacement control (history.csv)")
-        ax.plot([d["ubar_nm"]], [d[key] * scale], "k*", ms=10, label="d")
+    # From a little before the earliest start to a little after d: a branch
+    # can run far outside (back to the full pad, or on to the last pad
+    # point), and is drawn up to where it first leaves.
+    low = min(branch[0]["ubar_nm"] for branch in branches) - 4.
+    high = d["ubar_nm"] + 2.
+    inside = lambda u: low <= u <= high
+    for n, branch in enumerate(branches):
+        out_at = next((i for i, b in enumerate(branch) if not inside(b["ubar_nm"])), len(branch))
+        branches[n] = branch[:out_at]
+    shown = [h for h in history if inside(h["ubar_nm"])]
+    events = [e for e in summary.get("instabilities", [])
+              if e["kind"] != "solver failure" and inside(e["ubar_nm"])]
+    keys = (("F_res_nN", "F_res (nN)"), ("contact_length_nm", "contact length (nm)"),
+            ("alpha_deg", "alpha (deg)"))
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+    for ax, (key, ylabel) in zip(axes, keys):
+        for n, (s, branch) in enumerate(zip(summaries, branches)):
+            ax.plot([b["ubar_nm"] for b in branch], [b[key] for b in branch], "-",
+                    color=f"C{n + 1}", lw=1.5, label=label(s, branch))
+        ax.plot([h["ubar_nm"] for h in shown], [h[key] for h in shown], "o",
+                color="C0", ms=3, label="displacement control (history.csv)")
+        for n, e in enumerate(events):
+            ax.annotate("", xy=(e["ubar_nm"], e["after"][key]), xytext=(e["ubar_nm"], e[key]),
+                        arrowprops=dict(arrowstyle="->", color="0.35", lw=1.2))
+            ax.plot([], [], color="0.35", label="instability: where the damped flow landed"
+                    if n == 0 else None)
+        ax.plot([d["ubar_nm"]], [d[key]], "k*", ms=10, label="d")
         ax.set_xlabel("ubar (nm)")
-        ax.set_ylabel(label)
+        ax.set_ylabel(ylabel)
         ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=8)
-    fig.suptitle("Snap-off of Type I at 30 deg (60 x 3 cells): the branch through d", fontsize=10)
+    axes[0].legend(fontsize=7)
+    fig.suptitle(title(summary), fontsize=9)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
 

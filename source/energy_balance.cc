@@ -96,7 +96,8 @@ namespace spatula
                                    const Vector<double> &v,
                                    const Level          &next,
                                    const Candidate      &c,
-                                   const bool            jump) const
+                                   const bool            jump,
+                                   const bool            commit) const
   {
     const double        w = prm.geometry.width;
     std::vector<double> work(disc.grip_dofs.size());
@@ -107,7 +108,8 @@ namespace spatula
         work[k]        = w * 0.5 * (s.grip_reaction[k] + r) * (v(i) - s.u(i));
         s.grip_reaction[k] = r;
       }
-    const double D = w * effects.commit(s.history, assembly.pad_positions(v), disc.pad.weight);
+    const double D =
+      commit ? w * effects.commit(s.history, assembly.pad_positions(v), disc.pad.weight) : 0.;
     s.energy.book_step(work, D, c.stored_energy, c.Pi_a, jump);
     s.residual_raw = c.residual_raw;
     s.u            = v;

@@ -90,6 +90,9 @@ namespace spatula
     const Names<Parameters::PathFollowing::Through> throughs = {
       {Parameters::PathFollowing::Through::snap_off, "snap-off"},
       {Parameters::PathFollowing::Through::first_limit_point, "first limit point"}};
+    const Names<Parameters::PathFollowing::Friction> branch_frictions = {
+      {Parameters::PathFollowing::Friction::return_map, "return map"},
+      {Parameters::PathFollowing::Friction::frozen, "frozen"}};
     const Names<Parameters::DirectSolverKind> direct_solvers = {
       {Parameters::DirectSolverKind::automatic, "auto"},
       {Parameters::DirectSolverKind::mumps, "MUMPS"},
@@ -1021,7 +1024,9 @@ namespace spatula
         text(d.detached_fraction),
         Double(0, 1),
         "Path following ends its branch once |Pi_a| has fallen below this "
-        "fraction of |Pi_a0|, or no pad point is in contact. In (0, 1). It "
+        "fraction of |Pi_a0| (not a branch through the first limit point, "
+        "which may re-attach past it), or no pad point is in contact. In "
+        "(0, 1). It "
         "decides neither d nor where an instability lands (doc/model.md).");
       prm.leave_subsection();
     }
@@ -1082,6 +1087,21 @@ namespace spatula
                         "snap-off, or the first limit point of the pull (where "
                         "a jump may land on a re-attached branch, doc/results.md). "
                         "Either way the run then goes on as without it.");
+      prm.declare_entry("Friction along the branch",
+                        name(branch_frictions, d.friction),
+                        selection(branch_frictions),
+                        "return map: each pad point sticks or slips along the "
+                        "branch as the friction law says, so that the branch "
+                        "depends on the way it is traced (a reversed pull makes "
+                        "slipping points stick), and it has a kink wherever a "
+                        "point switches. frozen: the friction state of the "
+                        "branch's start is held along all of it (sticking points "
+                        "stay springs on their anchors, slipping points slide at "
+                        "the threshold in their direction, points out of contact "
+                        "carry no tangential force): one smooth problem, whose "
+                        "branch can be followed through folds and back "
+                        "(doc/model.md, \"Path following\"). Without friction "
+                        "in the scene the two are the same.");
       prm.declare_entry("Start before d",
                         text(d.start_before_d),
                         Double(0),
@@ -1106,6 +1126,7 @@ namespace spatula
       prm.enter_subsection("Path following");
       enabled        = prm.get_bool("Enabled");
       through        = value(throughs, prm.get("Through"));
+      friction       = value(branch_frictions, prm.get("Friction along the branch"));
       start_before_d = prm.get_double("Start before d");
       arc_step       = prm.get_double("Arc step");
       max_steps      = prm.get_integer("Maximum steps");

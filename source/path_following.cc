@@ -65,18 +65,27 @@ namespace spatula
                                       unsigned int   &it,
                                       double         &departure)
   {
-    const auto adhesion_energy_along = [&](const double along) {
-      Vector<double> x = state.u;
-      x.add(along, state.velocity);
-      return balance.adhesion_energy(system.pad_positions(x));
-    };
-    // Forward is where the peel front advances: along the tangent,
-    // the way in which the adhesion energy rises. (Which way the last
-    // step went is no guide: at the turning point the friction states
-    // change, and with them the tangent, which can then point back
-    // onto the unloading path with its reversed friction.)
-    const double eps   = 1e-3 * ds / state.velocity.l2_norm();
-    const double sign  = adhesion_energy_along(eps) < adhesion_energy_along(-eps) ? -1. : 1.;
+    double sign;
+    if (frozen)
+      // One smooth problem: its tangent turns continuously, also where the
+      // branch turns back towards more contact, so forward is the side of
+      // the last step (in the pull and the displacement together).
+      sign = last_move.size() == 0 || (state.velocity * last_move) + last_pull >= 0. ? 1. : -1.;
+    else
+      {
+        // Forward is where the peel front advances: along the tangent,
+        // the way in which the adhesion energy rises. (Which way the last
+        // step went is no guide: at the turning point the friction states
+        // change, and with them the tangent, which can then point back
+        // onto the unloading path with its reversed friction.)
+        const auto adhesion_energy_along = [&](const double along) {
+          Vector<double> x = state.u;
+          x.add(along, state.velocity);
+          return balance.adhesion_energy(system.pad_positions(x));
+        };
+        const double eps = 1e-3 * ds / state.velocity.l2_norm();
+        sign = adhesion_energy_along(eps) < adhesion_energy_along(-eps) ? -1. : 1.;
+      }
     const double scale = sign * ds / state.velocity.l2_norm();
     at                 = state.level;
     at.ubar += scale;
@@ -89,8 +98,8 @@ namespace spatula
     it             = 0;
     bool converged = arc_newton(v, at, ds, it);
     // As in displacement control: stick/slip switching can make Newton
-    // cycle.
-    if (!converged)
+    // cycle (not with the branches frozen).
+    if (!converged && !frozen)
       {
         v                  = predicted;
         at                 = predicted_at;
@@ -131,6 +140,19 @@ namespace spatula
     StepRecord r   = observer.observe(state);
     r.step         = 0;
     out.write(r);
+    frozen = pf.friction == Parameters::PathFollowing::Friction::frozen &&
+             system.freeze_branches(state.u);
+    // However the trace ends, the run goes on with the friction law free.
+    struct Release
+    {
+      NonlinearProblem<dim> &system;
+      ~Release()
+      {
+        system.release_branches();
+      }
+    } release{system};
+    last_move.reinit(0);
+    last_pull = 0.;
     system.factorize_tangent(state.u, state.level);
     system.tangent_velocity(state.velocity);
 
@@ -164,7 +186,12 @@ namespace spatula
             continue;
           }
         const auto c = balance.judge(v);
-        balance.advance(state, v, at, c, false);
+        last_move    = v;
+        last_move -= state.u;
+        last_pull = at.ubar - state.level.ubar;
+        // Frozen, the anchors stay those of the start too: committing them
+        // would let held sticking points slip.
+        balance.advance(state, v, at, c, false, !frozen);
         system.factorize_tangent(state.u, state.level);
         system.tangent_velocity(state.velocity);
 
@@ -186,7 +213,11 @@ namespace spatula
         if (it <= prm.step_control.easy_iterations && departure <= last_departure)
           ds = std::min(ds * prm.step_control.growth_factor, ds_max);
         last_departure = departure;
-        if (c.detached || c.contact_length == 0.)
+        // Through the first limit point the branch may come back to more
+        // contact after |Pi_a| has been small (a re-attachment), so only a
+        // strip with no contact left ends it there.
+        if ((c.detached && pf.through != Parameters::PathFollowing::Through::first_limit_point) ||
+            c.contact_length == 0.)
           {
             end = "detachment";
             break;

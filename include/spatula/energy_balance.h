@@ -67,12 +67,15 @@ namespace spatula
 
     /// Move the state s to v at `next`: the grip's work, the commit of the
     /// effects' histories and their dissipation; across an instability
-    /// (jump) what the step releases is booked as viscous work.
+    /// (jump) what the step releases is booked as viscous work. Without
+    /// commit (a branch with its friction frozen) the histories stay as
+    /// they are and no dissipation is booked.
     void advance(ConvergedState<dim>          &s,
                  const dealii::Vector<double> &v,
                  const Level                  &next,
                  const Candidate              &c,
-                 const bool                    jump) const;
+                 const bool                    jump,
+                 const bool                    commit = true) const;
 
   private:
     PadContext context() const

@@ -136,6 +136,21 @@ namespace spatula
     bool settle_branches(dealii::Vector<double>                              &v,
                          const std::function<bool(dealii::Vector<double> &)> &solve_held);
 
+    /// Hold every pad point on the branch it has at v for all later
+    /// solves (path following with frozen friction), until release_branches().
+    /// False, and nothing held, if no law of the scene has branches.
+    bool freeze_branches(const dealii::Vector<double> &v)
+    {
+      frozen = effects.branches(state.history, assembly.pad_positions(v));
+      held   = frozen.empty() ? nullptr : &frozen;
+      return held != nullptr;
+    }
+    void release_branches()
+    {
+      held = nullptr;
+      frozen.clear();
+    }
+
     /// The damping M of continuation's flow (Continuation/Damping), times
     /// Young's modulus: the lumped mass matrix scaled to 1 on an interior
     /// node of the coarse mesh of degree 1, or 1 on every free dof. (The
@@ -176,8 +191,10 @@ namespace spatula
     /// the last assembled Jacobian (the predictor's right-hand side).
     dealii::Vector<double> g_rate, load;
     dealii::Vector<double> damping;
-    /// The branches held while settle_branches() solves, else null.
+    /// The branches held while settle_branches() solves, or those frozen
+    /// by freeze_branches(), else null.
     const HeldBranches *held = nullptr;
+    HeldBranches        frozen;
     /// SPATULA_DEBUG set: every Newton solve is traced on stderr.
     const bool debug;
   };

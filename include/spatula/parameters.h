@@ -207,8 +207,15 @@ namespace spatula
         snap_off,
         first_limit_point
       };
+      /// What the friction does along the traced branch.
+      enum class Friction
+      {
+        return_map,
+        frozen
+      };
       bool         enabled        = false;
       Through      through        = Through::snap_off;
+      Friction     friction       = Friction::return_map;
       double       start_before_d = 2.;
       double       arc_step       = 0.05;
       unsigned int max_steps      = 3000;

@@ -53,6 +53,13 @@ namespace spatula
     const EnergyBalance<dim> &balance;
     const Observer<dim>      &observer;
     ConvergedState<dim>      &state;
+    /// Path following/Friction along the branch = frozen, in a scene with
+    /// friction: the branches of the start are held throughout.
+    bool frozen = false;
+    /// The last arc step's move and change of the pull, which orient the
+    /// next predictor when frozen.
+    dealii::Vector<double> last_move;
+    double                 last_pull = 0.;
   };
 } // namespace spatula
 

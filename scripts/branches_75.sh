@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The figure of the 75 deg branches (doc/results.md): Type II at
+# theta_sh = 75 deg on the fast preset's mesh, traced by path following
+# through the first limit point with the friction frozen at 1, 0.5 and
+# 0.2 nm of pull before it, beside the displacement-controlled history and
+# where its damped flow landed. Three runs, two at a time (about 3 minutes
+# on the 2-core machine), into results/branches-75; the figure into
+# doc/results/branches-75.png.
+#
+#   scripts/branches_75.sh            SPATULA=path/to/spatula to use another build
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+cd "$top"
+spatula=${SPATULA:-build/spatula}
+out=results/branches-75
+mkdir -p "$out"
+export OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
+run() {
+  "$spatula" --threads 1 parameters/fast.prm \
+    --set "Loading/Type=II" --set "Loading/Peeling angle=90" --set "Loading/Shaft angle=75" \
+    --set "Output/VTU interval=0" --set "Output/Checkpoint interval=0" \
+    --set "Path following/Enabled=true" --set "Path following/Through=first limit point" \
+    --set "Path following/Friction along the branch=frozen" \
+    --set "Path following/Arc step=0.005" --set "Path following/Maximum steps=400" \
+    --set "Path following/Start before d=$1" --set "Output/Directory=$out/from-$1" \
+    > "$out/from-$1.log" 2>&1
+  grep "path following from" "$out/from-$1.log"
+}
+run 1 &
+run 0.5 &
+wait
+run 0.2
+/usr/bin/python3 scripts/branch_figure.py "$out/from-1" "$out/from-0.5" "$out/from-0.2" \
+  doc/results/branches-75.png
