@@ -49,7 +49,9 @@ def main():
     summaries = [json.load(open(os.path.join(r, "summary.json"))) for r in runs]
     branches = [read(os.path.join(r, "branch.csv")) for r in runs]
     history, summary = read(os.path.join(runs[0], "history.csv")), summaries[0]
-    d = summary["points"]["d"]
+    d = summary["points"].get("d")
+    if not d:
+        sys.exit(f"branch_figure: {runs[0]} has no d (the run did not detach)")
     # From a little before the earliest start to a little after d: a branch
     # can run far outside (back to the full pad, or on to the last pad
     # point), and is drawn up to where it first leaves.
@@ -59,6 +61,8 @@ def main():
     for n, branch in enumerate(branches):
         out_at = next((i for i, b in enumerate(branch) if not inside(b["ubar_nm"])), len(branch))
         branches[n] = branch[:out_at]
+        if not branches[n]:
+            sys.exit(f"branch_figure: the branch of {runs[n]} starts past d + 2 nm")
     shown = [h for h in history if inside(h["ubar_nm"])]
     events = [e for e in summary.get("instabilities", [])
               if e["kind"] != "solver failure" and inside(e["ubar_nm"])]

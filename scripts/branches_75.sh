@@ -27,8 +27,11 @@ run() {
   grep "path following from" "$out/from-$1.log"
 }
 run 1 &
+first=$!
 run 0.5 &
-wait
+second=$!
+wait $first
+wait $second
 run 0.2
 /usr/bin/python3 scripts/branch_figure.py "$out/from-1" "$out/from-0.5" "$out/from-0.2" \
   doc/results/branches-75.png

@@ -1098,7 +1098,8 @@ namespace spatula
                         "branch's start is held along all of it (sticking points "
                         "stay springs on their anchors, slipping points slide at "
                         "the threshold in their direction, points out of contact "
-                        "carry no tangential force): one smooth problem, whose "
+                        "at the start carry no tangential force, also where they "
+                        "come back into contact): one smooth problem, whose "
                         "branch can be followed through folds and back "
                         "(doc/model.md, \"Path following\"). Without friction "
                         "in the scene the two are the same.");
