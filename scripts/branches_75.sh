@@ -3,7 +3,7 @@
 # theta_sh = 75 deg on the fast preset's mesh, traced by path following
 # through the first limit point with the friction frozen at 1, 0.5 and
 # 0.2 nm of pull before it, beside the displacement-controlled history and
-# where its damped flow landed. Three runs, two at a time (about 3 minutes
+# where its damped flow landed. Three runs, two at a time (about a minute
 # on the 2-core machine), into results/branches-75; the figure into
 # doc/results/branches-75.png.
 #
