@@ -42,6 +42,25 @@ namespace spatula
     , state(state)
   {}
 
+  // A pseudo step that fails is solved again with the pad points held
+  // on their branches. Without that, a larger viscosity alone did not
+  // pass the limit points at which Types II and III re-attach (60-75
+  // deg on the accurate mesh): stick/slip switching made every
+  // viscosity fail. The first pseudo step is the exception once it
+  // has failed at the initial viscosity: from there on it only looks
+  // for a viscosity large enough to start the flow, and the held
+  // retries of that search failed as well, at 60-130 iterations each
+  // (Type I, 30 deg, 2 nm refinement band: at eight viscosities before
+  // the one that converged). Should plain Newton find none, the search
+  // runs again held, from four times the initial viscosity, where the
+  // held solve had failed. A viscosity below the last one that
+  // converged is a probe, solved plain when that one converged plain:
+  // its failure only sends the viscosity back up, to where a held
+  // solve runs. Held probes that failed took 15-90 iterations each,
+  // half of the continuation's (Type I, 30 deg, 2 nm band: 474 of
+  // 927). Where the last pseudo step converged only held, points are
+  // switching, and plain probes failed at every viscosity below it
+  // (Type II at 60 deg, accurate preset: the flow stalled).
   template <int dim>
   bool PseudoTransientContinuation<dim>::pass(const Level          &next,
                                               const Vector<double> &unstable_mode,
@@ -67,27 +86,18 @@ namespace spatula
     Vector<double>     f_previous(n), f_now(n), du(n);
     unsigned int       since_try = 0;
     double             farthest = 0., failed_at = 0., stride = pseudo_length;
-    bool               started = false, searched = false;
+    double             converged_at = 0.;
+    bool               started = false, searched = false, switching = false;
 
     for (jump.pseudo_steps = 0; jump.pseudo_steps < cp.max_pseudo_steps; ++jump.pseudo_steps)
       {
         // A signal must not wait for hundreds of pseudo steps.
         if (interrupt::requested)
           return false;
-        // A pseudo step that fails is solved again with the pad points held
-        // on their branches. Without that, a larger viscosity alone did not
-        // pass the limit points at which Types II and III re-attach (60-75
-        // deg on the accurate mesh): stick/slip switching made every
-        // viscosity fail. The first pseudo step is the exception once it
-        // has failed at the initial viscosity: from there on it only looks
-        // for a viscosity large enough to start the flow, and the held
-        // retries of that search failed as well, at 60-130 iterations each
-        // (Type I, 30 deg, 2 nm refinement band: at eight viscosities before
-        // the one that converged). Should plain Newton find none, the search
-        // runs again held, from four times the initial viscosity, where the
-        // held solve had failed.
-        const bool    held = started || searched || c == cp.initial_viscosity;
-        const Attempt a    = system.solve_from(reference, next, c, &reference, 10, held);
+        // Which solves are held, and why: above the function.
+        const bool probe = started && c < converged_at && !switching;
+        const bool held  = !probe && (started || searched || c == cp.initial_viscosity);
+        const Attempt a = system.solve_from(reference, next, c, &reference, 10, held);
         iterations += a.newton.iterations;
         if (!a.newton.converged)
           {
@@ -104,6 +114,8 @@ namespace spatula
             continue;
           }
         started = true;
+        converged_at = c;
+        switching    = a.settled;
         const auto &D = system.viscous_diagonal();
         for (unsigned int i = 0; i < n; ++i)
           f_now(i) = c * D(i) * (a.u(i) - reference(i));

@@ -239,7 +239,11 @@ namespace spatula
           return false;
         auto now = effects.branches(state.history, assembly.pad_positions(v));
         if (same(now, branches))
-          return true;
+          {
+            if (debug)
+              std::cerr << "  held branches settle after " << k + 1 << " solves" << std::endl;
+            return true;
+          }
         // Branches held before give the solution they gave then, and the
         // iteration goes round the same cycle again.
         tried.push_back(std::move(branches));
@@ -311,6 +315,7 @@ namespace spatula
             attempt.newton               = r;
             attempt.newton.converged     = true;
             attempt.newton.residual_norm = F.linfty_norm();
+            attempt.settled              = true;
           }
         attempt.newton.iterations = spent;
       }

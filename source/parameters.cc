@@ -890,7 +890,7 @@ namespace spatula
                         selection(direct_solvers),
                         "The sparse direct solver of each Newton iteration; "
                         "all three give the same solutions to round-off. "
-                        "auto: KLU on meshes of fewer than 5000 unknowns, "
+                        "auto: KLU on meshes of fewer than 12000 unknowns, "
                         "MUMPS (on one MPI rank of its own) on larger ones, "
                         "which is what was measured fastest: at the default "
                         "resolution MUMPS makes a run 1.4 x faster than "

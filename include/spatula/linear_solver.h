@@ -31,8 +31,9 @@ namespace spatula
                                                std::size_t                  n_dofs);
 
     /// Below this many unknowns KLU factorises faster than MUMPS, above it
-    /// MUMPS (doc/performance.md).
-    static constexpr std::size_t automatic_threshold = 5000;
+    /// MUMPS (doc/performance.md: KLU won every measurement below 12 000 on
+    /// degree 1 and 2, MUMPS from 24 050 on degree 2 and 13 718 on degree 1).
+    static constexpr std::size_t automatic_threshold = 12000;
 
     virtual ~DirectSolver() = default;
 

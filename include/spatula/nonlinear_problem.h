@@ -46,6 +46,8 @@ namespace spatula
       double                 departure = 0.;
       /// |du/ds| there / |du/ds| at the converged state (1 if not measured).
       double                 velocity_ratio = 1.;
+      /// Converged only with the pad points held on their branches.
+      bool                   settled = false;
     };
 
     NonlinearProblem(const AllParameters        &prm,
