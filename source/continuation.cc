@@ -56,9 +56,9 @@ namespace spatula
   // held solve had failed. A viscosity below the last one that
   // converged is a probe, solved plain when that one converged plain:
   // its failure only sends the viscosity back up, to where a held
-  // solve runs. Held probes that failed took 15-90 iterations each,
-  // half of the continuation's (Type I, 30 deg, 2 nm band: 474 of
-  // 927). Where the last pseudo step converged only held, points are
+  // solve runs. Failed pseudo steps took half of a pass's iterations
+  // (Type I, 30 deg, 2 nm band: 474 of 927), most of them held probes
+  // at 15-47 each. Where the last pseudo step converged only held, points are
   // switching, and plain probes failed at every viscosity below it
   // (Type II at 60 deg, accurate preset: the flow stalled).
   template <int dim>
