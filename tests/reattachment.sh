@@ -1,18 +1,25 @@
 #!/usr/bin/env bash
-# Type III at 60 degrees on the accurate preset's mesh: the first limit point
-# of the pull leaves a load-bearing contact, the continuation passes it and
-# the strip lands re-attached (its contact at least doubles), and the pull
-# goes on to a later snap-off that ends the contact, which is d. The
-# continuation once failed to pass that limit point when its pseudo steps
-# were not retried with the pad points held (doc/model.md, "Continuation").
+# Types III and II at 60 degrees on the accurate preset's mesh: the first
+# limit point of the pull leaves a load-bearing contact, the continuation
+# passes it and the strip lands re-attached (its contact at least doubles),
+# and the pull goes on to a later snap-off that ends the contact, which is d.
+# The continuation once failed to pass that limit point when its pseudo steps
+# were not retried with the pad points held, and Type II's flow stalled there
+# when a pseudo step below the last converged viscosity was solved plain also
+# where that step had needed held branches (doc/model.md, "Continuation").
 source "$(dirname "$0")/run_test.sh"
 export OPENBLAS_NUM_THREADS=1
-"$spatula" --threads 1 --set "Loading/Type=III" --set "Loading/Shaft angle=60" \
-  --set "Output/Directory=$work/run" --set "Output/VTU interval=0" \
+status=0
+for type in III II; do
+echo "Type $type at 60 degrees"
+peeling=()
+[ "$type" = II ] && peeling=(--set "Loading/Peeling angle=90")
+"$spatula" --threads 1 --set "Loading/Type=$type" --set "Loading/Shaft angle=60" "${peeling[@]}" \
+  --set "Output/Directory=$work/run-$type" --set "Output/VTU interval=0" \
   --set "Output/Checkpoint interval=0" --set "Output/Timings=false" \
-  "$top/parameters/accurate.prm" > "$work/run.txt" 2>&1 ||
-  { tail "$work/run.txt"; fail "the run"; }
-/usr/bin/python3 - "$work/run/summary.json" <<'PY'
+  "$top/parameters/accurate.prm" > "$work/run-$type.txt" 2>&1 ||
+  { tail "$work/run-$type.txt"; echo "FAILED the run of Type $type"; status=1; continue; }
+/usr/bin/python3 - "$work/run-$type/summary.json" <<'PY' || status=1
 import json, sys
 s = json.load(open(sys.argv[1]))
 failed = False
@@ -38,3 +45,5 @@ check(last is not None and last["ends_contact"] and d is not None and
        round(s.get("alpha_star_deg") or 0, 3), first and round(first["alpha_deg"], 3)))
 sys.exit(1 if failed else 0)
 PY
+done
+exit $status
