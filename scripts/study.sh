@@ -5,7 +5,7 @@
 # its figures. Interrupted, it resumes where it stopped.
 #
 #   scripts/study.sh                     the reference discretisation (240 x 12, degree 2)
-#   scripts/study.sh --preset accurate   the mesh of parameters/accurate.prm (or fast, default)
+#   scripts/study.sh --preset accurate   the mesh of parameters/accurate.prm (or fast, sweep, default)
 #   scripts/study.sh --preset p1         240 x 12 cells of degree 1, 4 pad points
 #   scripts/study.sh --preset accurate angles   only the sweeps named (angles, thickness, shaft)
 set -euo pipefail
@@ -15,14 +15,14 @@ cd "$top"
 
 preset=default
 if [ "${1:-}" = "--preset" ]; then
-  preset=${2:?"--preset needs a name: default, fast, accurate or p1"}
+  preset=${2:?"--preset needs a name: default, fast, accurate, sweep or p1"}
   shift 2
 fi
 case $preset in
   p1)
     mesh=(--set "Mesh/Polynomial degree=1" --set "Mesh/Pad quadrature points=4")
     note="Preset p1: 240 x 12 cells of degree 1, 4 Gauss points per pad face." ;;
-  default|fast|accurate)
+  default|fast|accurate|sweep)
     [ -f "parameters/$preset.prm" ] || { echo "study: no parameters/$preset.prm"; exit 2; }
     # The preset's Mesh subsection, as the program reads it.
     mapfile -t mesh < <(build/spatula --print-parameters json "parameters/$preset.prm" |
@@ -31,7 +31,7 @@ import json, sys
 for k, v in json.load(sys.stdin)['Mesh'].items():
     print('--set'); print('Mesh/' + k + '=' + v['value'])")
     note="Preset $preset: the mesh of parameters/$preset.prm." ;;
-  *) echo "study: unknown preset '$preset' (default, fast, accurate or p1)"; exit 2 ;;
+  *) echo "study: unknown preset '$preset' (default, fast, accurate, sweep or p1)"; exit 2 ;;
 esac
 results=results/study-$preset
 # A sweep with a file of its own for the preset (thickness-accurate.json:

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Every scene in parameters/ is valid input and runs its first nm of pull
 # (on 60 x 3 cells, unrotated, so that this stays quick); the presets
-# fast.prm and accurate.prm refine at the front as they say.
+# fast.prm, accurate.prm and sweep.prm refine at the front as they say.
 source "$(dirname "$0")/run_test.sh"
 for prm in "$top"/parameters/*.prm; do
   name=$(basename "$prm" .prm)
@@ -13,7 +13,7 @@ for prm in "$top"/parameters/*.prm; do
 import json, sys
 s = json.load(open(sys.argv[1]))
 assert s["status"] == "max_displacement_reached", s["status"]
-if sys.argv[2] in ("fast", "accurate"):
+if sys.argv[2] in ("fast", "accurate", "sweep"):
     assert s["parameters"]["Mesh"]["Adaptive refinement"] == "true"
     assert s["n_mesh_changes"] > 0, s["n_mesh_changes"]
 PY
