@@ -95,7 +95,7 @@ namespace spatula
         if (interrupt::requested)
           return false;
         // Which solves are held, and why: above the function.
-        const bool probe = started && c < converged_at && !switching;
+        const bool probe = c < converged_at && !switching;
         const bool held  = !probe && (started || searched || c == cp.initial_viscosity);
         const Attempt a = system.solve_from(reference, next, c, &reference, 10, held);
         iterations += a.newton.iterations;
