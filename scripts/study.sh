@@ -30,7 +30,12 @@ case $preset in
 import json, sys
 for k, v in json.load(sys.stdin)['Mesh'].items():
     print('--set'); print('Mesh/' + k + '=' + v['value'])")
-    note="Preset $preset: the mesh of parameters/$preset.prm." ;;
+    note="Preset $preset: the mesh of parameters/$preset.prm."
+    if [ "$preset" = sweep ]; then
+      caveat="Types II and III at 45-90 degrees are not converged on this preset (doc/performance.md); use --preset accurate for them."
+      echo "study: $caveat"
+      note="$note $caveat"
+    fi ;;
   *) echo "study: unknown preset '$preset' (default, fast, accurate, sweep or p1)"; exit 2 ;;
 esac
 results=results/study-$preset
