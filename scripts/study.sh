@@ -5,7 +5,7 @@
 # its figures. Interrupted, it resumes where it stopped.
 #
 #   scripts/study.sh                     the reference discretisation (240 x 12, degree 2)
-#   scripts/study.sh --preset accurate   the mesh of parameters/accurate.prm (or fast, sweep, default)
+#   scripts/study.sh --preset accurate   the mesh and load steps of parameters/accurate.prm (or fast, sweep, default)
 #   scripts/study.sh --preset p1         240 x 12 cells of degree 1, 4 pad points
 #   scripts/study.sh --preset accurate angles   only the sweeps named (angles, thickness, shaft)
 set -euo pipefail
@@ -24,13 +24,16 @@ case $preset in
     note="Preset p1: 240 x 12 cells of degree 1, 4 Gauss points per pad face." ;;
   default|fast|accurate|sweep)
     [ -f "parameters/$preset.prm" ] || { echo "study: no parameters/$preset.prm"; exit 2; }
-    # The preset's Mesh subsection, as the program reads it.
+    # The preset's discretisation, as the program reads it: its Mesh and
+    # Step control subsections.
     mapfile -t mesh < <(build/spatula --print-parameters json "parameters/$preset.prm" |
       /usr/bin/python3 -c "
 import json, sys
-for k, v in json.load(sys.stdin)['Mesh'].items():
-    print('--set'); print('Mesh/' + k + '=' + v['value'])")
-    note="Preset $preset: the mesh of parameters/$preset.prm."
+p = json.load(sys.stdin)
+for section in ('Mesh', 'Step control'):
+    for k, v in p[section].items():
+        print('--set'); print(section + '/' + k + '=' + v['value'])")
+    note="Preset $preset: the mesh and load steps of parameters/$preset.prm."
     if [ "$preset" = sweep ]; then
       caveat="Types II and III at 45-90 degrees are not converged on this preset (doc/performance.md); use --preset accurate for them."
       echo "study: $caveat"
