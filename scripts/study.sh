@@ -24,15 +24,8 @@ case $preset in
     note="Preset p1: 240 x 12 cells of degree 1, 4 Gauss points per pad face." ;;
   default|fast|accurate|sweep)
     [ -f "parameters/$preset.prm" ] || { echo "study: no parameters/$preset.prm"; exit 2; }
-    # The preset's discretisation, as the program reads it: its Mesh and
-    # Step control subsections.
-    mapfile -t mesh < <(build/spatula --print-parameters json "parameters/$preset.prm" |
-      /usr/bin/python3 -c "
-import json, sys
-p = json.load(sys.stdin)
-for section in ('Mesh', 'Step control'):
-    for k, v in p[section].items():
-        print('--set'); print(section + '/' + k + '=' + v['value'])")
+    # The preset's discretisation: its Mesh and Step control entries.
+    mapfile -t mesh < <(/usr/bin/python3 scripts/preset_entries.py build/spatula "parameters/$preset.prm")
     note="Preset $preset: the mesh and load steps of parameters/$preset.prm."
     if [ "$preset" = sweep ]; then
       caveat="Types II and III at 45-90 degrees are not converged on this preset (doc/performance.md); use --preset accurate for them."

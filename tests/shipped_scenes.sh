@@ -19,3 +19,18 @@ if sys.argv[2] in ("fast", "accurate", "sweep"):
 PY
   echo "OK     parameters/$name.prm runs"
 done
+
+# scripts/study.sh runs a preset's sweeps with the preset's Mesh and Step
+# control entries, and with nothing else.
+entries() { /usr/bin/python3 "$top/scripts/preset_entries.py" "$spatula" "$top/parameters/$1.prm" | paste -d ' ' - -; }
+entries sweep > "$work/sweep-entries.txt" || fail "preset_entries.py sweep.prm"
+for want in "Mesh/Refinement band=2" "Mesh/Pad quadrature points=4" "Step control/Easy iterations=8"; do
+  grep -qx -- "--set $want" "$work/sweep-entries.txt" || fail "study.sh would not pass $want for sweep.prm"
+done
+entries accurate > "$work/accurate-entries.txt" || fail "preset_entries.py accurate.prm"
+grep -qx -- "--set Step control/Easy iterations=4" "$work/accurate-entries.txt" ||
+  fail "accurate.prm's load steps are not the defaults"
+if grep -v -e "^--set Mesh/" -e "^--set Step control/" "$work/sweep-entries.txt" "$work/accurate-entries.txt"; then
+  fail "a preset passes entries outside Mesh and Step control"
+fi
+echo "OK     scripts/preset_entries.py gives the presets' Mesh and Step control entries"
