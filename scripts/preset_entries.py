@@ -12,12 +12,13 @@ import json
 import subprocess
 import sys
 
+import spatula_run
+
 SECTIONS = ("Mesh", "Step control")
 
 spatula, preset = sys.argv[1], sys.argv[2]
 listing = json.loads(subprocess.run([spatula, "--print-parameters", "json", preset],
                                     capture_output=True, text=True, check=True).stdout)
-for section in SECTIONS:
-    for name, entry in listing[section].items():
-        print("--set")
-        print(f"{section}/{name}={entry['value']}")
+print("\n".join(spatula_run.sets({f"{section}/{name}": entry["value"]
+                                  for section in SECTIONS
+                                  for name, entry in listing[section].items()})))
