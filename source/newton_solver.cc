@@ -72,6 +72,38 @@ namespace spatula
     // The residual KINSOL evaluated last; the verdict below is most often
     // at that very state and need not assemble it again.
     Vector<double> last_u, last_F;
+    // After each linear solve KINSOL evaluates the residual once more, at
+    // u + sigma p, to form J p by a difference quotient: deal.II 9.4 gives
+    // its linear solver the type of an iterative one, so KINSOL wants J p
+    // for the forcing term of an inexact solve (the tolerance our direct
+    // solve ignores) and for its line search. The linear model answers
+    // that probe exactly, F(u) + sigma J p with J p the solve's right-hand
+    // side, without an assembly (nearly half the residuals of a run).
+    Vector<double> newton_u, newton_F, newton_p, newton_Jp;
+    bool           probe_next = false;
+    const auto     answer_probe = [&](const Vector<double> &src, Vector<double> &dst) {
+      if (!probe_next || newton_p.size() != src.size() || newton_u.size() != src.size())
+        return false;
+      probe_next = false;
+      const double pp = newton_p * newton_p;
+      if (!(pp > 0.))
+        return false;
+      Vector<double> off = src;
+      off -= newton_u;
+      const double sigma = (off * newton_p) / pp;
+      // Only a probe, a perturbation of u near round-off (about 1e-8 of
+      // it), never the Newton step itself (sigma = 1, or cut to a length).
+      if (!std::isfinite(sigma) || std::abs(sigma - 1.) < 1e-6 ||
+          std::abs(sigma) * newton_p.linfty_norm() > 1e-5 * std::max(1., newton_u.linfty_norm()))
+        return false;
+      // Along p up to the rounding of u + sigma p.
+      off.add(-sigma, newton_p);
+      if (off.linfty_norm() > 1e-4 * std::abs(sigma) * newton_p.linfty_norm())
+        return false;
+      dst = newton_F;
+      dst.add(sigma, newton_Jp);
+      return true;
+    };
 
     kinsol.reinit_vector = [&](Vector<double> &v) { v.reinit(u.size()); };
 
@@ -81,13 +113,19 @@ namespace spatula
         {
           if (diverged)
             return -1;
-          if (!system.residual(src, dst))
+          // The probe is judged by the residual it stands for, that of u
+          // (as close to it as the difference quotient's own state).
+          const bool   probe = answer_probe(src, dst);
+          if (!probe && !system.residual(src, dst))
             return 1;
-          const double norm = dst.linfty_norm();
+          const double norm = (probe ? newton_F : dst).linfty_norm();
           if (!std::isfinite(norm))
             return 1;
-          last_u = src;
-          last_F = dst;
+          if (!probe)
+            {
+              last_u = src;
+              last_F = dst;
+            }
           if (first_norm < 0)
             first_norm = norm;
           else if (norm > prm.divergence_factor * std::max(first_norm, prm.residual_tolerance) ||
@@ -111,6 +149,8 @@ namespace spatula
         {
           result.residual_history.push_back(current_f.linfty_norm());
           ++result.jacobian_setups;
+          newton_u = current_u;
+          newton_F = current_f;
           return system.setup_jacobian(current_u) ? 0 : 1;
         }
       catch (...)
@@ -125,6 +165,9 @@ namespace spatula
         {
           dst = rhs;
           system.solve_jacobian(dst);
+          newton_p   = dst;
+          newton_Jp  = rhs;
+          probe_next = true;
           return std::isfinite(dst.linfty_norm()) ? 0 : 1;
         }
       catch (...)
