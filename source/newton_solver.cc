@@ -43,6 +43,79 @@ namespace spatula
     private:
       int saved = -1;
     };
+    /// After each linear solve KINSOL evaluates the residual once more, at
+    /// u + sigma p, to form J p by a difference quotient: deal.II 9.4 gives
+    /// its linear solver the type of an iterative one, so KINSOL wants J p
+    /// for the forcing term of an inexact solve (the tolerance our direct
+    /// solve ignores) and for its line search. The linear model answers
+    /// that probe exactly, F(u) + sigma J p with J p the solve's right-hand
+    /// side, without an assembly (nearly half the residuals of a run).
+    class KinsolProbe
+    {
+    public:
+      void jacobian_at(const Vector<double> &u_now, const Vector<double> &F_now)
+      {
+        u = u_now;
+        F = F_now;
+      }
+
+      void solved(const Vector<double> &p_now, const Vector<double> &Jp_now)
+      {
+        p    = p_now;
+        Jp   = Jp_now;
+        next = true;
+      }
+
+      /// F(u), the residual the probe stands for.
+      const Vector<double> &residual() const
+      {
+        return F;
+      }
+
+      /// Whether src is the probe (then dst is its answer).
+      bool answer(const Vector<double> &src, Vector<double> &dst)
+      {
+        if (!next || p.size() != src.size() || u.size() != src.size())
+          return false;
+        next            = false;
+        const double pp = p * p;
+        if (!(pp > 0.))
+          return false;
+        Vector<double> off = src;
+        off -= u;
+        const double sigma = (off * p) / pp;
+        // Only a probe, a perturbation of u near round-off (about 1e-8 of
+        // it), never the Newton step itself (sigma = 1, or cut to a length).
+        if (!std::isfinite(sigma) || std::abs(sigma - 1.) < 1e-6 ||
+            std::abs(sigma) * p.linfty_norm() > 1e-5 * std::max(1., u.linfty_norm()))
+          return false;
+        // Along p up to the rounding of u + sigma p.
+        off.add(-sigma, p);
+        if (off.linfty_norm() > 1e-4 * std::abs(sigma) * p.linfty_norm())
+          return false;
+        dst = F;
+        dst.add(sigma, Jp);
+        return true;
+      }
+
+    private:
+      Vector<double> u, F, p, Jp;
+      bool           next = false;
+    };
+
+    SUNDIALS::KINSOL<Vector<double>>::AdditionalData
+    kinsol_data(const Parameters::Solver &prm, const unsigned int max_iterations)
+    {
+      using Data = SUNDIALS::KINSOL<Vector<double>>::AdditionalData;
+      Data data(prm.strategy == Parameters::Strategy::linesearch ? Data::linesearch :
+                                                                   Data::newton,
+                max_iterations > 0 ? max_iterations : prm.max_newton_iterations,
+                prm.residual_tolerance,
+                prm.step_tolerance);
+      // Full Newton: a fresh Jacobian every iteration.
+      data.maximum_setup_calls = 1;
+      return data;
+    }
   } // namespace
 
   NewtonSolver::NewtonSolver(const Parameters::Solver &prm)
@@ -54,17 +127,7 @@ namespace spatula
                                            const unsigned int max_iterations,
                                            const bool stagnation) const
   {
-    using KINSOLType = SUNDIALS::KINSOL<Vector<double>>;
-    KINSOLType::AdditionalData data(prm.strategy == Parameters::Strategy::linesearch ?
-                                      KINSOLType::AdditionalData::linesearch :
-                                      KINSOLType::AdditionalData::newton,
-                                    max_iterations > 0 ? max_iterations :
-                                                         prm.max_newton_iterations,
-                                    prm.residual_tolerance,
-                                    prm.step_tolerance);
-    // Full Newton: a fresh Jacobian every iteration.
-    data.maximum_setup_calls = 1;
-    KINSOLType kinsol(data);
+    SUNDIALS::KINSOL<Vector<double>> kinsol(kinsol_data(prm, max_iterations));
 
     Result result;
     double first_norm = -1.;
@@ -72,38 +135,7 @@ namespace spatula
     // The residual KINSOL evaluated last; the verdict below is most often
     // at that very state and need not assemble it again.
     Vector<double> last_u, last_F;
-    // After each linear solve KINSOL evaluates the residual once more, at
-    // u + sigma p, to form J p by a difference quotient: deal.II 9.4 gives
-    // its linear solver the type of an iterative one, so KINSOL wants J p
-    // for the forcing term of an inexact solve (the tolerance our direct
-    // solve ignores) and for its line search. The linear model answers
-    // that probe exactly, F(u) + sigma J p with J p the solve's right-hand
-    // side, without an assembly (nearly half the residuals of a run).
-    Vector<double> newton_u, newton_F, newton_p, newton_Jp;
-    bool           probe_next = false;
-    const auto     answer_probe = [&](const Vector<double> &src, Vector<double> &dst) {
-      if (!probe_next || newton_p.size() != src.size() || newton_u.size() != src.size())
-        return false;
-      probe_next = false;
-      const double pp = newton_p * newton_p;
-      if (!(pp > 0.))
-        return false;
-      Vector<double> off = src;
-      off -= newton_u;
-      const double sigma = (off * newton_p) / pp;
-      // Only a probe, a perturbation of u near round-off (about 1e-8 of
-      // it), never the Newton step itself (sigma = 1, or cut to a length).
-      if (!std::isfinite(sigma) || std::abs(sigma - 1.) < 1e-6 ||
-          std::abs(sigma) * newton_p.linfty_norm() > 1e-5 * std::max(1., newton_u.linfty_norm()))
-        return false;
-      // Along p up to the rounding of u + sigma p.
-      off.add(-sigma, newton_p);
-      if (off.linfty_norm() > 1e-4 * std::abs(sigma) * newton_p.linfty_norm())
-        return false;
-      dst = newton_F;
-      dst.add(sigma, newton_Jp);
-      return true;
-    };
+    KinsolProbe probe;
 
     kinsol.reinit_vector = [&](Vector<double> &v) { v.reinit(u.size()); };
 
@@ -115,13 +147,13 @@ namespace spatula
             return -1;
           // The probe is judged by the residual it stands for, that of u
           // (as close to it as the difference quotient's own state).
-          const bool   probe = answer_probe(src, dst);
-          if (!probe && !system.residual(src, dst))
+          const bool   probed = probe.answer(src, dst);
+          if (!probed && !system.residual(src, dst))
             return 1;
-          const double norm = (probe ? newton_F : dst).linfty_norm();
+          const double norm = (probed ? probe.residual() : dst).linfty_norm();
           if (!std::isfinite(norm))
             return 1;
-          if (!probe)
+          if (!probed)
             {
               last_u = src;
               last_F = dst;
@@ -149,8 +181,7 @@ namespace spatula
         {
           result.residual_history.push_back(current_f.linfty_norm());
           ++result.jacobian_setups;
-          newton_u = current_u;
-          newton_F = current_f;
+          probe.jacobian_at(current_u, current_f);
           return system.setup_jacobian(current_u) ? 0 : 1;
         }
       catch (...)
@@ -165,9 +196,7 @@ namespace spatula
         {
           dst = rhs;
           system.solve_jacobian(dst);
-          newton_p   = dst;
-          newton_Jp  = rhs;
-          probe_next = true;
+          probe.solved(dst, rhs);
           return std::isfinite(dst.linfty_norm()) ? 0 : 1;
         }
       catch (...)
