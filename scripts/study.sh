@@ -8,9 +8,17 @@
 #   scripts/study.sh --preset accurate   the mesh and load steps of parameters/accurate.prm (or fast, sweep, default)
 #   scripts/study.sh --preset p1         240 x 12 cells of degree 1, 4 pad points
 #   scripts/study.sh --preset accurate angles   only the sweeps named (angles, thickness, shaft)
+#   scripts/study.sh --check --preset fast      only check that every scene is valid input
+#                                               (needs build/spatula; runs nothing)
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
-"$top/scripts/setup.sh"
+check=()
+if [ "${1:-}" = "--check" ]; then
+  check=(--check)
+  shift
+else
+  "$top/scripts/setup.sh"
+fi
 cd "$top"
 
 preset=default
@@ -37,8 +45,11 @@ esac
 results=results/study-$preset
 # A sweep with a file of its own for the preset (thickness-accurate.json:
 # the preset's mesh with as many cells through each thickness as its cells
-# are tall at h = 10 nm) runs as that file says, without the preset's mesh
-# entries, which would set one number of cells through every thickness.
+# are tall at h = 10 nm; shaft-accurate.json, -fast, -sweep: as many cells
+# along each length as keep the cells' length and the pad's end Q on a
+# vertex) runs as that file says, without the preset's mesh entries, which
+# would set one number of cells through every thickness, and along every
+# length one that puts Q between vertices (invalid input).
 sweeps=()
 own=()
 for name in "${@:-angles thickness shaft}"; do
@@ -56,6 +67,11 @@ done
 order=()
 if [ "$preset" != fast ] && [ -d results/study-fast ]; then
   order=(--order-from results/study-fast)
+fi
+if [ ${#check[@]} -gt 0 ]; then
+  [ ${#sweeps[@]} -eq 0 ] || python3 scripts/sweep.py --check "${mesh[@]}" --output "$results" "${sweeps[@]}"
+  [ ${#own[@]} -eq 0 ] || python3 scripts/sweep.py --check --output "$results" "${own[@]}"
+  exit 0
 fi
 start=$(date +%s)
 if [ ${#sweeps[@]} -gt 0 ]; then

@@ -38,6 +38,7 @@ import concurrent.futures
 import itertools
 import json
 import os
+import subprocess
 import sys
 import threading
 import time
@@ -110,6 +111,26 @@ def run_scene(spatula, base, directory, overrides):
     return status, wall
 
 
+def check(spatula, work, jobs):
+    """Whether every scene passes the program's input checks; prints the
+    ones that do not, with the program's message."""
+    def message(scene):
+        _, base, overrides = scene
+        c = [spatula, "--print-parameters", "json"] + spatula_run.sets(overrides) + [base]
+        out = subprocess.run(c, capture_output=True, text=True, cwd=TOP)
+        return None if out.returncode == 0 else (
+            out.stderr.strip().splitlines() or ["no message"])[-1]
+
+    with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
+        messages = list(pool.map(message, work))
+    for (directory, _, _), m in zip(work, messages):
+        if m is not None:
+            print(f"sweep: {os.path.relpath(directory, TOP)}: {m}", flush=True)
+    invalid = sum(m is not None for m in messages)
+    print(f"sweep: {len(work)} scenes checked, {invalid} invalid", flush=True)
+    return 1 if invalid else 0
+
+
 def describe(directory):
     s = spatula_run.summary(directory)
     if s is None:
@@ -150,6 +171,9 @@ def main():
                              "e.g. results/study-fast); scenes without one there start first")
     parser.add_argument("--list", action="store_true",
                         help="print the scenes in the order they would start, and stop")
+    parser.add_argument("--check", action="store_true",
+                        help="check that every scene is valid input (spatula "
+                             "--print-parameters, nothing is run), and stop")
     args = parser.parse_args()
 
     if args.shard:
@@ -183,6 +207,8 @@ def main():
         return 0
     if not os.access(args.spatula, os.X_OK):
         sys.exit(f"sweep: {args.spatula} is not built (run scripts/setup.sh)")
+    if args.check:
+        return check(args.spatula, work, jobs)
 
     todo = [w for w in work if not complete(w[0])]
     print(f"sweep: {len(work)} scenes, {len(work) - len(todo)} already complete, "

@@ -34,3 +34,16 @@ if grep -v -e "^--set Mesh/" -e "^--set Step control/" "$work/sweep-entries.txt"
   fail "a preset passes entries outside Mesh and Step control"
 fi
 echo "OK     scripts/preset_entries.py gives the presets' Mesh and Step control entries"
+
+# Every scene of the study's sweeps whose groups set Mesh entries of their
+# own is valid input on the presets' meshes (with a preset's 60 cells along
+# 175 nm the pad's end lay between vertices): the shaft lengths on each
+# preset, and the accurate preset's thicknesses, a file of its own.
+for check in "fast shaft" "sweep shaft" "accurate thickness shaft"; do
+  set -- $check
+  preset=$1
+  shift
+  "$top/scripts/study.sh" --check --preset "$preset" "$@" > "$work/check-$preset.txt" 2>&1 ||
+    { cat "$work/check-$preset.txt"; fail "a scene of scripts/study.sh --preset $preset $* is invalid input"; }
+done
+echo "OK     the shaft lengths on the fast, accurate and sweep presets and the accurate thicknesses are valid input"
