@@ -68,17 +68,13 @@ order=()
 if [ "$preset" != fast ] && [ -d results/study-fast ]; then
   order=(--order-from results/study-fast)
 fi
-if [ ${#check[@]} -gt 0 ]; then
-  [ ${#sweeps[@]} -eq 0 ] || python3 scripts/sweep.py --check "${mesh[@]}" --output "$results" "${sweeps[@]}"
-  [ ${#own[@]} -eq 0 ] || python3 scripts/sweep.py --check --output "$results" "${own[@]}"
-  exit 0
-fi
 start=$(date +%s)
 if [ ${#sweeps[@]} -gt 0 ]; then
-  python3 scripts/sweep.py "${mesh[@]}" "${order[@]}" --output "$results" "${sweeps[@]}"
+  python3 scripts/sweep.py "${check[@]}" "${mesh[@]}" "${order[@]}" --output "$results" "${sweeps[@]}"
 fi
 if [ ${#own[@]} -gt 0 ]; then
-  python3 scripts/sweep.py "${order[@]}" --output "$results" "${own[@]}"
+  python3 scripts/sweep.py "${check[@]}" "${order[@]}" --output "$results" "${own[@]}"
 fi
+[ ${#check[@]} -eq 0 ] || exit 0
 /usr/bin/python3 scripts/report.py --results "$results" --out doc \
   --note "$note Study run by scripts/study.sh --preset $preset $*; sweep wall time $(( $(date +%s) - start )) s on $(nproc) cores."

@@ -40,10 +40,9 @@ echo "OK     scripts/preset_entries.py gives the presets' Mesh and Step control 
 # 175 nm the pad's end lay between vertices): the shaft lengths on each
 # preset, and the accurate preset's thicknesses, a file of its own.
 for check in "fast shaft" "sweep shaft" "accurate thickness shaft"; do
-  set -- $check
-  preset=$1
-  shift
-  "$top/scripts/study.sh" --check --preset "$preset" "$@" > "$work/check-$preset.txt" 2>&1 ||
-    { cat "$work/check-$preset.txt"; fail "a scene of scripts/study.sh --preset $preset $* is invalid input"; }
+  read -r preset sweeps <<< "$check"
+  # shellcheck disable=SC2086 # the sweeps are words
+  "$top/scripts/study.sh" --check --preset "$preset" $sweeps > "$work/check-$preset.txt" 2>&1 ||
+    { cat "$work/check-$preset.txt"; fail "a scene of scripts/study.sh --preset $preset $sweeps is invalid input"; }
 done
 echo "OK     the shaft lengths on the fast, accurate and sweep presets and the accurate thicknesses are valid input"
