@@ -108,7 +108,7 @@ namespace spatula
     for (const unsigned int q : fv.quadrature_point_indices())
       {
         const Tensor<2, dim> F = unit_symmetric_tensor<dim>() + scratch.grad_u[q];
-        if (!material.stress_and_tangent(F, P, A))
+        if (!(want_matrix ? material.stress_and_tangent(F, P, A) : material.stress(F, P)))
           {
             copy.ok = false;
             return;

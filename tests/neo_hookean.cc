@@ -22,6 +22,7 @@ int main()
   std::mt19937                           random(1);
   std::uniform_real_distribution<double> uniform(-0.4, 0.4);
   double                                 error_P = 0, error_A = 0;
+  bool                                   same_P = true;
   for (unsigned int sample = 0; sample < 20; ++sample)
     {
       Tensor<2, 2> F;
@@ -33,6 +34,8 @@ int main()
       Tensor<2, 2> P;
       Tensor<4, 2> A;
       material.stress_and_tangent(F, P, A);
+      Tensor<2, 2> P_alone;
+      same_P = same_P && material.stress(F, P_alone) && P_alone == P;
       const double h = 1e-6;
       for (unsigned int k = 0; k < 2; ++k)
         for (unsigned int L = 0; L < 2; ++L)
@@ -51,6 +54,15 @@ int main()
     }
   testing::check(error_P < 1e-8, "P = dPsi/dF to 1e-8 (central differences)", testing::values(error_P));
   testing::check(error_A < 1e-8, "A = dP/dF to 1e-8 (central differences)", testing::values(error_A));
+  // The residual takes P alone: it must be the Jacobian's P to the last bit,
+  // and refuse an inverted F as the Jacobian does.
+  Tensor<2, 2> inverted, P_inverted;
+  Tensor<4, 2> A_inverted;
+  inverted[0][0] = -1.;
+  inverted[1][1] = 1.;
+  testing::check(same_P && !material.stress(inverted, P_inverted) &&
+                   !material.stress_and_tangent(inverted, P_inverted, A_inverted),
+                 "P alone is the P of the tangent bit for bit; J <= 0 refused by both");
 
   // Uniaxial plane-strain stretch, lateral face free: F = diag(l1, l2) with
   // P_22 = 0, i.e. mu l2^2 + lambda ln(l1 l2) - mu = 0, solved by bisection.

@@ -39,6 +39,17 @@ namespace spatula
     }
 
     /**
+     * P alone, for the residual; false where J <= 0 (as below). The same
+     * operations as in stress_and_tangent, so both give P to the last bit.
+     */
+    bool stress(const dealii::Tensor<2, dim> &F, dealii::Tensor<2, dim> &P) const
+    {
+      dealii::Tensor<2, dim> Finv;
+      double                 c;
+      return stress(F, P, Finv, c);
+    }
+
+    /**
      * Both P and A = dP/dF, A_iJkL = mu d_ik d_JL + lambda F^-T_iJ F^-T_kL
      * - (lambda ln J - mu) F^-1_Li F^-1_Jk. Returns false where J <= 0, so
      * that Newton can reject an inverted iterate instead of producing NaNs.
@@ -47,12 +58,10 @@ namespace spatula
                             dealii::Tensor<2, dim>       &P,
                             dealii::Tensor<4, dim>       &A) const
     {
-      const double J = dealii::determinant(F);
-      if (!(J > 0.))
+      dealii::Tensor<2, dim> Finv;
+      double                 c;
+      if (!stress(F, P, Finv, c))
         return false;
-      const double                 c    = lambda * std::log(J) - mu;
-      const dealii::Tensor<2, dim> Finv = dealii::invert(F);
-      P = mu * F + c * dealii::transpose(Finv);
       for (unsigned int i = 0; i < dim; ++i)
         for (unsigned int J_ = 0; J_ < dim; ++J_)
           for (unsigned int k = 0; k < dim; ++k)
@@ -84,6 +93,22 @@ namespace spatula
 
     const double mu;
     const double lambda;
+
+  private:
+    /// P, with F^-1 and c = lambda ln J - mu for the tangent.
+    bool stress(const dealii::Tensor<2, dim> &F,
+                dealii::Tensor<2, dim>       &P,
+                dealii::Tensor<2, dim>       &Finv,
+                double                       &c) const
+    {
+      const double J = dealii::determinant(F);
+      if (!(J > 0.))
+        return false;
+      c    = lambda * std::log(J) - mu;
+      Finv = dealii::invert(F);
+      P    = mu * F + c * dealii::transpose(Finv);
+      return true;
+    }
   };
 } // namespace spatula
 
