@@ -12,7 +12,7 @@ writes doc/accuracy-cost.md and doc/results/accuracy-cost.png: the errors
 against the finest case of each scene (the reference; the table shows how
 its neighbours approach it), the wall time, and the Pareto front (the cases
 no other case beats in both error and time). Not part of ctest. The whole
-grid takes several hours of one core.
+grid (48 runs) took 18 min with -j 2 on the 2-core machine.
 """
 import argparse
 import json
@@ -28,7 +28,7 @@ SCENES = {
 }
 
 
-def case(p, cells, q, levels=0, band=None, max_step=None, theta=None):
+def case(p, cells, q, levels=0, band=None, max_step=None, theta=None, interval=None, easy=None):
     name = f"p{p}-{cells[0]}x{cells[1]}-q{q}"
     s = {"Mesh/Polynomial degree": p, "Mesh/Cells along length": cells[0],
          "Mesh/Cells through height": cells[1], "Mesh/Pad quadrature points": q}
@@ -41,9 +41,15 @@ def case(p, cells, q, levels=0, band=None, max_step=None, theta=None):
         if theta is not None:
             name += f"-k{theta:g}"
             s["Mesh/Bulk refinement threshold"] = theta
+        if interval is not None:
+            name += f"-i{interval}"
+            s["Mesh/Refinement interval"] = interval
     if max_step is not None:
         name += f"-s{max_step:g}"
         s["Step control/Maximum step"] = max_step
+    if easy is not None:
+        name += f"-e{easy}"
+        s["Step control/Easy iterations"] = easy
     return name, s
 
 
@@ -62,7 +68,10 @@ def cases(scene):
           case(3, (60, 3), 8, levels=2)]
     if scene == "I-30":
         c += [case(2, (60, 3), 6, levels=2, band=2), case(2, (60, 3), 6, levels=2, band=8),
-              case(2, (240, 12), 3), case(1, (480, 24), 4), case(1, (960, 48), 4)]
+              case(2, (240, 12), 3), case(1, (480, 24), 4)]
+    # parameters/sweep.prm: the band of 2 nm, the mesh checked every second
+    # step, steps that grow after up to 8 Newton iterations.
+    c += [case(2, (60, 3), 4, levels=2, band=2, interval=2, easy=8)]
     # What the bulk error estimate adds to the accurate preset.
     c += [case(2, (60, 3), 6, levels=2, theta=t) for t in (1, 0.1)]
     return c
@@ -158,7 +167,31 @@ def describe(name):
             text += f", bulk estimate theta = {p[1:]}"
         elif p[0] == "s":
             text += f", max step {p[1:]} nm"
+        elif p[0] == "i":
+            text += f", mesh checked every {p[1:]} steps"
+        elif p[0] == "e":
+            text += f", steps grow after up to {p[1:]} iterations"
     return text
+
+
+def provenance():
+    """Which program made the runs, from their summary.json."""
+    commits, total = {}, 0.
+    for d in sorted(os.listdir(OUT)) if os.path.isdir(OUT) else []:
+        path = os.path.join(OUT, d, "summary.json")
+        if os.path.exists(path):
+            with open(path) as f:
+                s = json.load(f)
+            commit = s.get("program", {}).get("commit", "unknown")
+            commits[commit] = commits.get(commit, 0) + 1
+            total += s["wall_time_s"]
+    made = ", ".join(f"{n} by {c}" for c, n in sorted(commits.items(), key=lambda x: -x[1]))
+    return (f"Provenance: {sum(commits.values())} runs ({made}; the commit the program "
+            f"was built from, '-dirty' when the tree had edits), {total / 3600:.1f} h of "
+            "run time in all. The uniform 960 × 48 mesh of degree 1 (94 178 dofs) is not "
+            "in the grid: in an earlier round it was stopped after 54 min, since from "
+            "ū ≈ 31 nm, where the pad goes from stick to slip point by point, it needed "
+            "steps of 0.01 nm with up to 25 Newton iterations each.")
 
 
 def report(doc, figure):
@@ -177,17 +210,7 @@ def report(doc, figure):
              "*Changes* counts the mesh changes of adaptive runs; *dofs* is the largest "
              "number during the run. Pareto: no other run is both faster and more "
              "accurate in α\*.", "",
-             "Provenance: the runs of p = 2, 60 × 3 refined once and twice were rerun "
-             "after two fixes to adaptive runs (the jump test compares Π_a on one mesh; "
-             "the mesh follows the cohesive zones of both the converged state and the "
-             "attempt); their α\* moved by at most 0.0001° (25.6871 → 25.6872°, "
-             "24.9676 → 24.9675°). The other adaptive runs are from before the fixes. "
-             "A later fix (the grip reactions of hanging nodes) changes only runs whose "
-             "cells at the grip are refined, which none of the table's are; the runs "
-             "with the bulk estimate are from after it. The uniform 960 × 48 mesh of "
-             "degree 1 (94 178 dofs) was stopped after 54 min: from ū ≈ 31 nm, where the "
-             "pad goes from stick to slip point by point, it needed steps of 0.01 nm with "
-             "up to 25 Newton iterations each.", ""]
+             provenance(), ""]
     fig, axes = plt.subplots(1, len(SCENES), figsize=(6 * len(SCENES), 4.5))
     summary = {}
     for ax, scene in zip(axes, SCENES):
@@ -267,42 +290,49 @@ def report(doc, figure):
     fig.tight_layout()
     fig.savefig(figure, dpi=120)
 
-    # The presets: one discretisation for both scenes.
     if len(summary) == len(SCENES):
-        lines += ["## Presets", "",
-                  "The cheapest discretisation, among those run for both scenes, whose α\* "
-                  "error is within the bound in both (time: the sum of both runs):", ""]
-        for label, bound in (("fast", 0.5), ("accurate", 0.02)):
-            names = set.intersection(*(set(r["name"] for r in summary[s][2]) for s in SCENES))
-            ok = [n for n in names
-                  if all(next(r for r in summary[s][2] if r["name"] == n)["e_alpha"] <= bound
-                         for s in SCENES)]
-            if not ok:
-                lines.append(f"- {label} (α\* within {bound}°): none of the runs.")
-                continue
-            cost = {n: sum(next(r for r in summary[s][2] if r["name"] == n)["time"]
-                           for s in SCENES) for n in ok}
-            n = min(ok, key=cost.get)
-            errors = ", ".join(
-                f"{s} {next(r for r in summary[s][2] if r['name'] == n)['e_alpha']:.4f}°"
-                for s in SCENES)
-            lines.append(f"- {label} (α\* within {bound}°): {describe(n)}: errors {errors}; "
-                         f"{cost[n]:.0f} s for both.")
-        default = "p2-240x12-q6"
-        if all(default in summary[sc][0] for sc in SCENES):
-            lines.append("- default (`parameters/default.prm`, the reference study's uniform "
-                         "mesh): errors " + ", ".join(
-                             f"{sc} {summary[sc][0][default]['e_alpha']:.4f}°" for sc in SCENES) +
-                         f"; {sum(summary[sc][0][default]['time'] for sc in SCENES):.0f} s "
-                         "for both.")
-        lines += ["", "`parameters/fast.prm` and `parameters/accurate.prm` are these "
-                  "discretisations on the reference scene.", ""]
+        lines += presets(summary)
     if "I-30" in summary:
         lines += bulk_estimate(summary["I-30"][0]) + hp(summary["I-30"][0])
     lines += ["![error against time](results/accuracy-cost.png)", ""]
     with open(doc, "w") as f:
         f.write("\n".join(lines))
     print(f"accuracy_cost: wrote {doc} and {figure}")
+
+
+# The discretisation of each preset file (its Mesh and Step control entries).
+PRESETS = {"fast.prm": "p1-120x6-q4-a1", "sweep.prm": "p2-60x3-q4-a2-b2-i2-e8",
+           "accurate.prm": "p2-60x3-q6-a2", "default.prm": "p2-240x12-q6"}
+
+
+def presets(summary):
+    """The cheapest discretisation within a bound in both scenes, and the
+    preset files' rows."""
+    lines = ["## Presets", "",
+             "The cheapest discretisation, among those run for both scenes, whose α\* "
+             "error is within the bound in both (time: the sum of both runs):", ""]
+    runs = {s: summary[s][0] for s in SCENES}
+    names = set.intersection(*(set(r) for r in runs.values()))
+    for bound in (0.5, 0.02, 0.01):
+        ok = [n for n in names if all(runs[s][n]["e_alpha"] <= bound for s in SCENES)]
+        if not ok:
+            lines.append(f"- α\* within {bound}°: none of the runs.")
+            continue
+        n = min(ok, key=lambda n: sum(runs[s][n]["time"] for s in SCENES))
+        errors = ", ".join(f"{s} {runs[s][n]['e_alpha']:.4f}°" for s in SCENES)
+        lines.append(f"- α\* within {bound}°: {describe(n)}: errors {errors}; "
+                     f"{sum(runs[s][n]['time'] for s in SCENES):.0f} s for both.")
+    lines += ["", "The preset files (`parameters/`), whose Mesh and Step control entries "
+              "are these discretisations (`default.prm` is the reference study's uniform "
+              "mesh):", "",
+              "| preset | discretisation | " +
+              " | ".join(f"{s} error α\* (°) | {s} time (s)" for s in SCENES) + " |",
+              "|---|---|" + "---|---|" * len(SCENES)]
+    for preset, n in PRESETS.items():
+        cells = " | ".join(f"{runs[s][n]['e_alpha']:.4f} | {runs[s][n]['time']:.0f}"
+                           if n in runs[s] else "not run | " for s in SCENES)
+        lines.append(f"| `{preset}` | {describe(n)} | {cells} |")
+    return lines + [""]
 
 
 def bulk_estimate(runs):
