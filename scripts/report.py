@@ -115,11 +115,21 @@ def main():
         md += ["## α\\* of the three loading types (h = 10 nm)", "",
                "Angle: the peeling angle θ_p (Type I) or the shaft angle θ_sh (Types II, III).",
                "", "| angle (°) | Type I | Type II | Type III |", "|---|---|---|---|"]
+        third = runs.get("remnants", {})
+
+        def entry(run):
+            finer = third.get(run["name"])
+            return (f"{fmt(alpha_star(finer), 3)} †" if finer else fmt(alpha_star(run), 3))
+
         for a in all_angles:
             md.append(f"| {a:g} | " + " | ".join(
-                fmt(alpha_star(types[k][a]), 3) if a in types.get(k, {}) else "–"
+                entry(types[k][a]) if a in types.get(k, {}) else "–"
                 for k in ("I", "II", "III")) + " |")
         md.append("")
+        if any(r["name"] in third for t in types.values() for r in t.values()):
+            md += ["† With a third level of refinement at the front (the section on the "
+                   "snap of the last pad point below); the rest and every other table of "
+                   "this page are from the runs of the note above.", ""]
         lines = []
         for k in ("I", "II", "III"):
             if k in types:
@@ -328,6 +338,8 @@ def main():
             else:
                 plt.close(fig)
 
+    md += remnants_section(runs)
+
     shaft = runs.get("shaft", {})
     if shaft:
         table = {}
@@ -369,6 +381,50 @@ def main():
     with open(os.path.join(args.out, "results.md"), "w") as f:
         f.write("\n".join(md))
     print(f"report: wrote {os.path.join(args.out, 'results.md')} and figures in {figures}")
+
+
+def remnants_section(runs):
+    """The entries that peel down to the last pad point, again with a third
+    level of refinement at the front, against the runs of the study, and the
+    checks of that level by another mesh of the same cells at the front."""
+    third = runs.get("remnants", {})
+    if not third:
+        return []
+    study = {**runs.get("angles", {}), **runs.get("thickness", {})}
+    md = ["## The snap of the last pad point, with a third level of refinement", "",
+          "Where a peel is stable down to the last pad point, α\\* is the angle at which "
+          "that point lets go, and this snap is not converged on the study's mesh. The "
+          "entries below ran again with `Mesh/Refinement levels = 3` "
+          "(`parameters/sweeps/remnants-accurate.json`); the last column is the largest "
+          "α of the load-carrying peel (at least 1 nm of contact).", "",
+          "| entry | α\\* (study) | α\\* (third level) | difference | mechanism (third level) "
+          "| contact at d (nm) | largest α while held (study, third level) |",
+          "|---|---|---|---|---|---|---|"]
+    for name, r in sorted(third.items()):
+        if name.startswith("check-") or name not in study:
+            continue
+        base, a, b = study[name], alpha_star(study[name]), alpha_star(r)
+        ev = r.get("alpha_star_evidence") or {}
+        diff = f"{b - a:+.3f}" if a is not None and b is not None else "–"
+        md.append(f"| {name} | {fmt(a, 3)} | {fmt(b, 3)} | {diff} | "
+                  f"{ev.get('mechanism', r['status'])} | "
+                  f"{fmt(ev.get('contact_length_at_d_nm'), 2)} | "
+                  f"{fmt(alpha_max_held(base), 3)}, {fmt(alpha_max_held(r), 3)} |")
+    checks = [(n[len("check-"):], r) for n, r in sorted(third.items()) if n.startswith("check-")]
+    if checks:
+        md += ["", "The third level checked by another mesh with the same cells at the front "
+               "(twice the coarse cells in each direction, two levels):", ""]
+        for name, r in checks:
+            t = third.get(name)
+            if t is None or alpha_star(t) is None or alpha_star(r) is None:
+                md.append(f"- {name}: {fmt(alpha_star(r), 4)}° ({r['status']}); the third "
+                          f"level: {t['status'] if t else 'not run'}.")
+                continue
+            md.append(f"- {name}: {alpha_star(r):.4f}° against {alpha_star(t):.4f}° "
+                      f"(difference {alpha_star(r) - alpha_star(t):+.4f}°; the largest α "
+                      f"while held {fmt(alpha_max_held(r), 4)}° against "
+                      f"{fmt(alpha_max_held(t), 4)}°).")
+    return md + [""]
 
 
 def mechanism_header(first):

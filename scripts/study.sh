@@ -7,7 +7,7 @@
 #   scripts/study.sh                     the reference discretisation (240 x 12, degree 2)
 #   scripts/study.sh --preset accurate   the mesh and load steps of parameters/accurate.prm (or fast, sweep, default)
 #   scripts/study.sh --preset p1         240 x 12 cells of degree 1, 4 pad points
-#   scripts/study.sh --preset accurate angles   only the sweeps named (angles, thickness, shaft)
+#   scripts/study.sh --preset accurate angles   only the sweeps named (angles, thickness, shaft, remnants)
 #   scripts/study.sh --check --preset fast      only check that every scene is valid input
 #                                               (needs build/spatula; runs nothing)
 set -euo pipefail
@@ -49,15 +49,24 @@ results=results/study-$preset
 # along each length as keep the cells' length and the pad's end Q on a
 # vertex) runs as that file says, without the preset's mesh entries, which
 # would set one number of cells through every thickness, and along every
-# length one that puts Q between vertices (invalid input).
+# length one that puts Q between vertices (invalid input). The remnants
+# sweep exists only as a preset's own file (remnants-accurate.json: the
+# entries that peel down to the last pad point, again with a third level of
+# refinement at the front, since that snap is not converged on two); a
+# preset without one leaves it out.
 sweeps=()
 own=()
-for name in "${@:-angles thickness shaft}"; do
+for name in "${@:-angles thickness shaft remnants}"; do
   for n in $name; do
     if [ -f "parameters/sweeps/$n-$preset.json" ]; then
       own+=("parameters/sweeps/$n-$preset.json")
-    else
+    elif [ -f "parameters/sweeps/$n.json" ]; then
       sweeps+=("parameters/sweeps/$n.json")
+    elif [ "$n" = remnants ] && [ $# -eq 0 ]; then
+      echo "study: no remnants sweep for preset $preset"
+    else
+      echo "study: no sweep '$n' (parameters/sweeps/$n.json or $n-$preset.json)"
+      exit 2
     fi
   done
 done
