@@ -80,3 +80,32 @@ for kind, column in (("I", 0), ("III", 2)):
         assert cell == expect, (kind, angle, cell, expect)
 PY
 echo "OK     the alpha* table equals the runs' summaries"
+
+# A finer run of an entry (here a copy of III-90 with its alpha* moved by
+# 0.5 degrees, standing for a third level of refinement) replaces it in the
+# alpha* table, marked, and is compared with it in a section of its own.
+mkdir -p "$work/results/remnants"
+cp -r "$work/results/angles/III-90" "$work/results/remnants/III-90"
+/usr/bin/python3 - "$work/results/remnants/III-90/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+s["alpha_star_deg"] += 0.5
+json.dump(s, open(sys.argv[1], "w"))
+PY
+/usr/bin/python3 "$top/scripts/report.py" --results "$work/results" --out "$work/doc" \
+  > /dev/null || fail "the report ran with a finer run"
+/usr/bin/python3 - "$work" <<'PY' || fail "the finer run in the table and its section"
+import json, os, sys
+work = sys.argv[1]
+md = open(os.path.join(work, "doc", "results.md")).read()
+md = md[md.index("## α\\* of the three loading types"):]  # after the hand-written part
+coarse = json.load(open(os.path.join(work, "results", "angles", "III-90", "summary.json")))
+assert coarse["status"] == "detached", coarse["status"]
+fine = coarse["alpha_star_deg"] + 0.5
+row = next(l for l in md.splitlines() if l.startswith("| 90 | "))
+assert row.split(" | ")[3].strip(" |") == f"{fine:.3f} †", row
+assert "| III-60 |" not in md, "only the entries that ran again are compared"
+line = next(l for l in md.splitlines() if l.startswith("| III-90 |"))
+assert f"| {coarse['alpha_star_deg']:.3f} | {fine:.3f} | +0.500 |" in line, line
+PY
+echo "OK     a finer run of an entry shows in the alpha* table (marked) and beside the study's run"
