@@ -1007,7 +1007,9 @@ namespace spatula
       prm.declare_entry("Maximum pseudo steps",
                         text(d.max_pseudo_steps),
                         Integer(1),
-                        "Pseudo-time steps allowed for one jump (>= 1).");
+                        "Pseudo-time steps allowed for one jump (>= 1). The flow onto "
+                        "a re-attached branch takes up to about 420 (Types II and III at "
+                        "55-75 degrees); a pass that runs out ends the run as failed.");
       prm.declare_entry(
         "Contact loss fraction",
         text(d.contact_loss_fraction),

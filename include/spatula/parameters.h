@@ -188,7 +188,7 @@ namespace spatula
       double       initial_viscosity  = 1e-2;
       double       pseudo_step_length = 0.5;
       double       initial_push       = 0.01;
-      unsigned int max_pseudo_steps   = 400;
+      unsigned int max_pseudo_steps   = 2000;
       /// An instability ends the load-bearing contact when the force after
       /// it is below this fraction of the force before it.
       double       contact_loss_fraction = 0.5;
