@@ -128,12 +128,13 @@ def main():
         md.append("")
         if any(r["name"] in third for t in types.values() for r in t.values()):
             md += ["† With a third level of refinement at the front (the section on the "
-                   "snap of the last pad point below); the rest and every other table of "
-                   "this page are from the runs of the note above.", ""]
+                   "snap of the last pad point below), as in the spread and the figure below; "
+                   "every other table of this page is from the runs of the note above.", ""]
         lines = []
         for k in ("I", "II", "III"):
             if k in types:
-                d, lo, hi = spread([alpha_star(r) for r in types[k].values()])
+                d, lo, hi = spread([alpha_star(third.get(r["name"], r))
+                                    for r in types[k].values()])
                 if d is not None:
                     lines.append(f"Type {k}: α\\* between {lo:.2f}° and {hi:.2f}° "
                                  f"(spread {d:.2f}°)")
@@ -143,8 +144,8 @@ def main():
         for k, marker in (("I", "o"), ("II", "s"), ("III", "^")):
             if k in types:
                 xs = sorted(types[k])
-                ax.plot(xs, [alpha_star(types[k][a]) or math.nan for a in xs], marker=marker,
-                        label=f"Type {k}")
+                ax.plot(xs, [alpha_star(third.get(types[k][a]["name"], types[k][a])) or math.nan
+                             for a in xs], marker=marker, label=f"Type {k}")
         ax.set_xlabel("θ_p (I) or θ_sh (II, III) [°]")
         ax.set_ylabel("α* [°]")
         ax.legend()
