@@ -184,7 +184,7 @@ def provenance():
                 s = json.load(f)
             commit = s.get("program", {}).get("commit", "unknown")
             commits[commit] = commits.get(commit, 0) + 1
-            total += s["wall_time_s"]
+            total += s.get("wall_time_s", 0.)
     made = ", ".join(f"{n} by {c}" for c, n in sorted(commits.items(), key=lambda x: -x[1]))
     return (f"Provenance: {sum(commits.values())} runs ({made}; the commit the program "
             f"was built from, '-dirty' when the tree had edits), {total / 3600:.1f} h of "
@@ -228,7 +228,7 @@ def report(doc, figure):
         checks = [runs[n] for n in CHECKS if n in runs and runs[n] is not ref]
         floor = max((r["e_alpha"] for r in checks), default=0.)
         front = pareto(rows, floor)
-        summary[scene] = (runs, ref, rows, front)
+        summary[scene] = (runs, ref, rows, front, floor)
         title = {"I-30": "Type I at 30°", "III-85": "Type III at 85°"}[scene]
         lines += [f"## {title}", "",
                   f"Reference: {describe(ref['name'])}: α\* = {ref['alpha']:.4f}°, "
@@ -312,15 +312,19 @@ def presets(summary):
              "The cheapest discretisation, among those run for both scenes, whose α\* "
              "error is within the bound in both (time: the sum of both runs):", ""]
     runs = {s: summary[s][0] for s in SCENES}
-    names = set.intersection(*(set(r) for r in runs.values()))
+    # The references themselves are left out: their error is 0 by definition.
+    names = set.intersection(*({r["name"] for r in summary[s][2]} for s in SCENES))
     for bound in (0.5, 0.02, 0.01):
         ok = [n for n in names if all(runs[s][n]["e_alpha"] <= bound for s in SCENES)]
+        unresolved = [f"{s} ({summary[s][4]:.4f}°)" for s in SCENES if summary[s][4] > bound]
+        caveat = (" (finer than the reference resolves for " + ", ".join(unresolved) + ")"
+                  if unresolved else "")
         if not ok:
-            lines.append(f"- α\* within {bound}°: none of the runs.")
+            lines.append(f"- α\* within {bound}°{caveat}: none of the runs.")
             continue
         n = min(ok, key=lambda n: sum(runs[s][n]["time"] for s in SCENES))
         errors = ", ".join(f"{s} {runs[s][n]['e_alpha']:.4f}°" for s in SCENES)
-        lines.append(f"- α\* within {bound}°: {describe(n)}: errors {errors}; "
+        lines.append(f"- α\* within {bound}°{caveat}: {describe(n)}: errors {errors}; "
                      f"{sum(runs[s][n]['time'] for s in SCENES):.0f} s for both.")
     lines += ["", "The preset files (`parameters/`), whose Mesh and Step control entries "
               "are these discretisations (`default.prm` is the reference study's uniform "
@@ -330,7 +334,7 @@ def presets(summary):
               "|---|---|" + "---|---|" * len(SCENES)]
     for preset, n in PRESETS.items():
         cells = " | ".join(f"{runs[s][n]['e_alpha']:.4f} | {runs[s][n]['time']:.0f}"
-                           if n in runs[s] else "not run | " for s in SCENES)
+                           if n in runs[s] else "no detached run | " for s in SCENES)
         lines.append(f"| `{preset}` | {describe(n)} | {cells} |")
     return lines + [""]
 

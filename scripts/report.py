@@ -115,7 +115,8 @@ def main():
         md += ["## α\\* of the three loading types (h = 10 nm)", "",
                "Angle: the peeling angle θ_p (Type I) or the shaft angle θ_sh (Types II, III).",
                "", "| angle (°) | Type I | Type II | Type III |", "|---|---|---|---|"]
-        third = runs.get("remnants", {})
+        # The finer runs that detached stand in for the study's.
+        third = {n: r for n, r in runs.get("remnants", {}).items() if alpha_star(r) is not None}
 
         def entry(run):
             finer = third.get(run["name"])
@@ -392,6 +393,8 @@ def remnants_section(runs):
     if not third:
         return []
     study = {**runs.get("angles", {}), **runs.get("thickness", {})}
+    if not any(n in study for n in third):
+        return []
     md = ["## The snap of the last pad point, with a third level of refinement", "",
           "Where a peel is stable down to the last pad point, α\\* is the angle at which "
           "that point lets go, and this snap is not converged on the study's mesh. The "
