@@ -118,9 +118,11 @@ def main():
         # The finer runs that detached stand in for the study's.
         third = {n: r for n, r in runs.get("remnants", {}).items() if alpha_star(r) is not None}
 
+        def best(run):
+            return third.get(run["name"], run)
+
         def entry(run):
-            finer = third.get(run["name"])
-            return (f"{fmt(alpha_star(finer), 3)} †" if finer else fmt(alpha_star(run), 3))
+            return fmt(alpha_star(best(run)), 3) + (" †" if run["name"] in third else "")
 
         for a in all_angles:
             md.append(f"| {a:g} | " + " | ".join(
@@ -134,8 +136,7 @@ def main():
         lines = []
         for k in ("I", "II", "III"):
             if k in types:
-                d, lo, hi = spread([alpha_star(third.get(r["name"], r))
-                                    for r in types[k].values()])
+                d, lo, hi = spread([alpha_star(best(r)) for r in types[k].values()])
                 if d is not None:
                     lines.append(f"Type {k}: α\\* between {lo:.2f}° and {hi:.2f}° "
                                  f"(spread {d:.2f}°)")
@@ -145,8 +146,8 @@ def main():
         for k, marker in (("I", "o"), ("II", "s"), ("III", "^")):
             if k in types:
                 xs = sorted(types[k])
-                ax.plot(xs, [alpha_star(third.get(types[k][a]["name"], types[k][a])) or math.nan
-                             for a in xs], marker=marker, label=f"Type {k}")
+                ax.plot(xs, [alpha_star(best(types[k][a])) or math.nan for a in xs],
+                        marker=marker, label=f"Type {k}")
         ax.set_xlabel("θ_p (I) or θ_sh (II, III) [°]")
         ax.set_ylabel("α* [°]")
         ax.legend()

@@ -31,22 +31,24 @@ namespace spatula
              mu * lnJ + 0.5 * lambda * lnJ * lnJ;
     }
 
-    /// First Piola-Kirchhoff stress P = mu F + (lambda ln J - mu) F^{-T}.
-    dealii::Tensor<2, dim> first_piola(const dealii::Tensor<2, dim> &F) const
-    {
-      const double lnJ = std::log(dealii::determinant(F));
-      return mu * F + (lambda * lnJ - mu) * dealii::transpose(dealii::invert(F));
-    }
-
     /**
-     * P alone, for the residual; false where J <= 0 (as below). The same
-     * operations as in stress_and_tangent, so both give P to the last bit.
+     * First Piola-Kirchhoff stress P = mu F + (lambda ln J - mu) F^{-T}, for
+     * the residual; false where J <= 0 (as below). The same operations as in
+     * stress_and_tangent, so both give P to the last bit.
      */
     bool stress(const dealii::Tensor<2, dim> &F, dealii::Tensor<2, dim> &P) const
     {
       dealii::Tensor<2, dim> Finv;
       double                 c;
-      return stress(F, P, Finv, c);
+      return stress_parts(F, P, Finv, c);
+    }
+
+    /// P of an F with J > 0 (zero otherwise), as a value.
+    dealii::Tensor<2, dim> first_piola(const dealii::Tensor<2, dim> &F) const
+    {
+      dealii::Tensor<2, dim> P;
+      stress(F, P);
+      return P;
     }
 
     /**
@@ -60,7 +62,7 @@ namespace spatula
     {
       dealii::Tensor<2, dim> Finv;
       double                 c;
-      if (!stress(F, P, Finv, c))
+      if (!stress_parts(F, P, Finv, c))
         return false;
       for (unsigned int i = 0; i < dim; ++i)
         for (unsigned int J_ = 0; J_ < dim; ++J_)
@@ -96,10 +98,10 @@ namespace spatula
 
   private:
     /// P, with F^-1 and c = lambda ln J - mu for the tangent.
-    bool stress(const dealii::Tensor<2, dim> &F,
-                dealii::Tensor<2, dim>       &P,
-                dealii::Tensor<2, dim>       &Finv,
-                double                       &c) const
+    bool stress_parts(const dealii::Tensor<2, dim> &F,
+                      dealii::Tensor<2, dim>       &P,
+                      dealii::Tensor<2, dim>       &Finv,
+                      double                       &c) const
     {
       const double J = dealii::determinant(F);
       if (!(J > 0.))
