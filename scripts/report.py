@@ -342,6 +342,7 @@ def main():
                 plt.close(fig)
 
     md += remnants_section(runs)
+    md += steps_section(runs)
 
     shaft = runs.get("shaft", {})
     if shaft:
@@ -430,6 +431,55 @@ def remnants_section(runs):
                       f"while held {fmt(alpha_max_held(r), 4)}° against "
                       f"{fmt(alpha_max_held(t), 4)}°).")
     return md + [""]
+
+
+def steps_section(runs):
+    """The study's entries again with load steps of at most 0.1 nm
+    (`steps-accurate.json`), against the study's own steps: whether α\\* and
+    the branch a run lands on are converged in the load step, not only in
+    the mesh."""
+    steps = runs.get("steps", {})
+    study = runs.get("angles", {})
+    pairs = [(n, study[n], r) for n, r in sorted(steps.items(), key=lambda x: entry_key(x[0]))
+             if n in study]
+    if not pairs:
+        return []
+    first = next(iter(steps.values()))
+    h = float(parameter(first, "Step control", "Maximum step"))
+    md = ["## Load-step convergence", "",
+          f"The entries below ran again with load steps of at most {h:g} nm "
+          "(`parameters/sweeps/steps-accurate.json`: the study's mesh, `Step control/Initial "
+          f"step` = `Maximum step` = {h:g}), against the study's adaptive steps. Friction makes "
+          "the path depend on the steps, and a marginal arrest of the flow after a limit point "
+          "or the branch a re-attaching flow lands on may move with them.", "",
+          f"| entry | α\\* (study) | mechanism | α\\* (≤ {h:g} nm steps) | mechanism | "
+          "difference | steps (study, small steps) |", "|---|---|---|---|---|---|---|"]
+    moved = []
+    for name, base, r in pairs:
+        a, b = alpha_star(base), alpha_star(r)
+        diff = b - a if a is not None and b is not None else None
+        if diff is not None and abs(diff) > 0.01:
+            moved.append(name)
+        md.append(f"| {name} | {fmt(a, 4)} | {mechanism_of(base)} | {fmt(b, 4)} | "
+                  f"{mechanism_of(r)} | {'–' if diff is None else f'{diff:+.4f}'} | "
+                  f"{base['n_steps']}, {r['n_steps']} |")
+    md += ["", f"{len(pairs) - len(moved)} of {len(pairs)} entries within 0.01°" +
+           (f"; moved by more: {', '.join(moved)}." if moved else "."), ""]
+    return md
+
+
+def entry_key(name):
+    """II-45 before II-100, and Type I before II before III."""
+    kind, _, angle = name.partition("-")
+    try:
+        return (kind, float(angle))
+    except ValueError:
+        return (kind, math.inf)
+
+
+def mechanism_of(run):
+    ev = run.get("alpha_star_evidence") or {}
+    return ev.get("mechanism", run["status"])
 
 
 def mechanism_header(first):
