@@ -444,8 +444,8 @@ def steps_section(runs):
              if n in study]
     if not pairs:
         return []
-    first = next(iter(steps.values()))
-    h = float(parameter(first, "Step control", "Maximum step"))
+    sizes = sorted({float(parameter(r, "Step control", "Maximum step")) for _, _, r in pairs})
+    h = sizes[-1]
     md = ["## Load-step convergence", "",
           f"The entries below ran again with load steps of at most {h:g} nm "
           "(`parameters/sweeps/steps-accurate.json`: the study's mesh, `Step control/Initial "
@@ -454,17 +454,23 @@ def steps_section(runs):
           "or the branch a re-attaching flow lands on may move with them.", "",
           f"| entry | α\\* (study) | mechanism | α\\* (≤ {h:g} nm steps) | mechanism | "
           "difference | steps (study, small steps) |", "|---|---|---|---|---|---|---|"]
-    moved = []
+    moved, without = [], []
     for name, base, r in pairs:
         a, b = alpha_star(base), alpha_star(r)
-        diff = b - a if a is not None and b is not None else None
-        if diff is not None and abs(diff) > 0.01:
+        diff = None if a is None or b is None else round(b - a, 4) + 0.  # no "-0.0000"
+        if diff is None:
+            without.append(name)
+        elif abs(diff) > 0.01:
             moved.append(name)
         md.append(f"| {name} | {fmt(a, 4)} | {mechanism_of(base)} | {fmt(b, 4)} | "
                   f"{mechanism_of(r)} | {'–' if diff is None else f'{diff:+.4f}'} | "
                   f"{base['n_steps']}, {r['n_steps']} |")
-    md += ["", f"{len(pairs) - len(moved)} of {len(pairs)} entries within 0.01°" +
-           (f"; moved by more: {', '.join(moved)}." if moved else "."), ""]
+    compared = len(pairs) - len(without)
+    md += ["", f"{compared - len(moved)} of {compared} entries within 0.01°" +
+           (f"; moved by more: {', '.join(moved)}" if moved else "") +
+           (f"; without α\\* in one of the two runs: {', '.join(without)}" if without else "") +
+           "." + (f" (Steps of at most {', '.join(f'{x:g}' for x in sizes)} nm.)"
+                  if len(sizes) > 1 else ""), ""]
     return md
 
 

@@ -9,7 +9,8 @@
 #   scripts/study.sh --preset p1         240 x 12 cells of degree 1, 4 pad points
 #   scripts/study.sh --preset accurate angles   only the sweeps named (angles, thickness, shaft, remnants)
 #   scripts/study.sh --preset accurate steps    the load-step check (steps-accurate.json: Types II and III
-#                                               at 40-90 degrees with steps of at most 0.1 nm; not in the default list)
+#                                               at 40-90 degrees and Type I at 30 with steps of at most 0.1 nm;
+#                                               not in the default list)
 #   scripts/study.sh --check --preset fast      only check that every scene is valid input
 #                                               (needs build/spatula; runs nothing)
 set -euo pipefail

@@ -110,21 +110,24 @@ assert f"| {coarse['alpha_star_deg']:.3f} | {fine:.3f} | +0.500 |" in line, line
 PY
 echo "OK     a finer run of an entry shows in the alpha* table (marked) and beside the study's run"
 
-# The load-step check (here copies of I-30 as it is and of III-60 with its
-# alpha* moved by 0.02 degrees, standing for runs with small load steps) is
-# compared entry by entry in a section of its own and does not replace the
+# The load-step check (here copies of I-30 as it is, of III-60 with its
+# alpha* moved by 0.02 degrees and of III-90 as a failed run, standing for
+# runs with small load steps) is compared entry by entry in a section of its
+# own, a failed run not counted as agreeing, and does not replace the
 # study's value in the alpha* table.
 mkdir -p "$work/results/steps"
-for name in I-30 III-60; do
+for name in I-30 III-60 III-90; do
   cp -r "$work/results/angles/$name" "$work/results/steps/$name"
 done
 /usr/bin/python3 - "$work/results/steps" <<'PY'
 import json, os, sys
-for name, shift in (("I-30", 0.), ("III-60", 0.02)):
+for name, shift in (("I-30", 0.), ("III-60", 0.02), ("III-90", None)):
     path = os.path.join(sys.argv[1], name, "summary.json")
     s = json.load(open(path))
     s["parameters"]["Step control"]["Maximum step"] = "0.1"
-    if s["alpha_star_deg"] is not None:
+    if shift is None:
+        s["status"], s["alpha_star_deg"] = "failed", None
+    elif s["alpha_star_deg"] is not None:
         s["alpha_star_deg"] += shift
     json.dump(s, open(path, "w"))
 PY
@@ -136,7 +139,7 @@ work = sys.argv[1]
 md = open(os.path.join(work, "doc", "results.md")).read()
 md = md[md.index("## α\\* of the three loading types"):]
 study = {n: json.load(open(os.path.join(work, "results", "angles", n, "summary.json")))
-         for n in ("I-30", "III-60")}
+         for n in ("I-30", "III-60", "III-90")}
 assert all(s["status"] == "detached" for s in study.values()), [s["status"] for s in study.values()]
 section = md[md.index("## Load-step convergence"):]
 section = section[:section.index("\n## ")] if "\n## " in section else section
@@ -147,7 +150,8 @@ assert row.startswith(f"| I-30 | {a:.4f} |") and "| +0.0000 |" in row, row
 b = study["III-60"]["alpha_star_deg"]
 row = next(l for l in section.splitlines() if l.startswith("| III-60 |"))
 assert f"| {b:.4f} |" in row and f"| {b + 0.02:.4f} |" in row and "| +0.0200 |" in row, row
-assert "1 of 2 entries within 0.01°; moved by more: III-60." in section, section
+assert ("1 of 2 entries within 0.01°; moved by more: III-60; without α\\* in one of the two "
+        "runs: III-90.") in section, section
 table_row = next(l for l in md.splitlines() if l.startswith("| 60 | "))
 assert table_row.split(" | ")[3].strip(" |") == f"{b:.3f}", table_row
 PY
