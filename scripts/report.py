@@ -412,8 +412,7 @@ def remnants_section(runs):
         base, a, b = study[name], alpha_star(study[name]), alpha_star(r)
         ev = r.get("alpha_star_evidence") or {}
         diff = f"{b - a:+.3f}" if a is not None and b is not None else "–"
-        md.append(f"| {name} | {fmt(a, 3)} | {fmt(b, 3)} | {diff} | "
-                  f"{ev.get('mechanism', r['status'])} | "
+        md.append(f"| {name} | {fmt(a, 3)} | {fmt(b, 3)} | {diff} | {mechanism_of(r)} | "
                   f"{fmt(ev.get('contact_length_at_d_nm'), 2)} | "
                   f"{fmt(alpha_max_held(base), 3)}, {fmt(alpha_max_held(r), 3)} |")
     checks = [(n[len("check-"):], r) for n, r in sorted(third.items()) if n.startswith("check-")]
