@@ -343,6 +343,7 @@ def main():
 
     md += remnants_section(runs)
     md += steps_section(runs)
+    md += flow_section(runs)
 
     shaft = runs.get("shaft", {})
     if shaft:
@@ -437,22 +438,51 @@ def steps_section(runs):
     (`steps-accurate.json`), against the study's own steps: whether α\\* and
     the branch a run lands on are converged in the load step, not only in
     the mesh."""
-    steps = runs.get("steps", {})
+    return check_section(
+        runs, "steps", "Load-step convergence", ("Step control", "Maximum step"),
+        lambda hs, _: (f"The entries below ran again with load steps of at most {hs[-1]:g} nm "
+                      "(`parameters/sweeps/steps-accurate.json`: the study's mesh, `Step "
+                      f"control/Initial step` = `Maximum step` = {hs[-1]:g}), against the study's "
+                      "adaptive steps. Friction makes the path depend on the steps, and a "
+                      "marginal arrest of the flow after a limit point or the branch a "
+                      "re-attaching flow lands on may move with them."),
+        lambda h: f"≤ {h:g} nm steps", lambda hs: f"Steps of at most {hs} nm.")
+
+
+def flow_section(runs):
+    """The study's entries again with shorter pseudo steps of the damped flow
+    (`flow-accurate.json`): whether the branch a snap lands on is the
+    flow's, not its discretisation's."""
+    return check_section(
+        runs, "flow", "Convergence of the damped flow", ("Continuation", "Pseudo step length"),
+        lambda hs, study: (f"The entries below ran again with the continuation's pseudo steps "
+                          f"aimed at {' or '.join(f'{h:g}' for h in hs)} cell lengths instead "
+                          f"of the study's {study} "
+                          "(`Continuation/Pseudo step length`; "
+                          "`parameters/sweeps/flow-accurate.json`), the study's mesh and "
+                          "load steps. Where a snap lands is decided by the damped flow from "
+                          "the unstable state; a landing that moves when that flow is "
+                          "resolved more finely belongs to its discretisation, not to the "
+                          "quasi-static limit the flow stands for."),
+        lambda h: f"pseudo steps {h:g}", lambda hs: f"Pseudo step lengths {hs}.")
+
+
+def check_section(runs, group, title, entry, intro, column, several):
+    """Entries of the study run again with one entry of the discretisation
+    changed (the sweep `group`, whose runs set `entry`), against the study:
+    α\\* and the mechanism of d side by side, and which moved by more than
+    0.01°. The table of the study keeps the study's values."""
+    checks = runs.get(group, {})
     study = runs.get("angles", {})
-    pairs = [(n, study[n], r) for n, r in sorted(steps.items(), key=lambda x: entry_key(x[0]))
+    pairs = [(n, study[n], r) for n, r in sorted(checks.items(), key=lambda x: entry_key(x[0]))
              if n in study]
     if not pairs:
         return []
-    sizes = sorted({float(parameter(r, "Step control", "Maximum step")) for _, _, r in pairs})
-    h = sizes[-1]
-    md = ["## Load-step convergence", "",
-          f"The entries below ran again with load steps of at most {h:g} nm "
-          "(`parameters/sweeps/steps-accurate.json`: the study's mesh, `Step control/Initial "
-          f"step` = `Maximum step` = {h:g}), against the study's adaptive steps. Friction makes "
-          "the path depend on the steps, and a marginal arrest of the flow after a limit point "
-          "or the branch a re-attaching flow lands on may move with them.", "",
-          f"| entry | α\\* (study) | mechanism | α\\* (≤ {h:g} nm steps) | mechanism | "
-          "difference | steps (study, small steps) |", "|---|---|---|---|---|---|---|"]
+    values = sorted({float(parameter(r, *entry)) for _, _, r in pairs})
+    h = values[-1]
+    md = [f"## {title}", "", intro(values, parameter(pairs[0][1], *entry)), "",
+          f"| entry | α\\* (study) | mechanism | α\\* ({column(h)}) | mechanism | "
+          "difference | steps (study, check) |", "|---|---|---|---|---|---|---|"]
     moved, without = [], []
     for name, base, r in pairs:
         a, b = alpha_star(base), alpha_star(r)
@@ -468,8 +498,8 @@ def steps_section(runs):
     md += ["", f"{compared - len(moved)} of {compared} entries within 0.01°" +
            (f"; moved by more: {', '.join(moved)}" if moved else "") +
            (f"; without α\\* in one of the two runs: {', '.join(without)}" if without else "") +
-           "." + (f" (Steps of at most {', '.join(f'{x:g}' for x in sizes)} nm.)"
-                  if len(sizes) > 1 else ""), ""]
+           "." + (f" ({several(', '.join(f'{x:g}' for x in values))})"
+                  if len(values) > 1 else ""), ""]
     return md
 
 

@@ -11,6 +11,9 @@
 #   scripts/study.sh --preset accurate steps    the load-step check (steps-accurate.json: Types II and III
 #                                               at 40-90 degrees and Type I at 30 with steps of at most 0.1 nm;
 #                                               not in the default list)
+#   scripts/study.sh --preset accurate flow     the check of the damped flow (flow-accurate.json: the same
+#                                               entries with the continuation's pseudo steps half as long;
+#                                               not in the default list)
 #   scripts/study.sh --check --preset fast      only check that every scene is valid input
 #                                               (needs build/spatula; runs nothing)
 set -euo pipefail

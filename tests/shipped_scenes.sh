@@ -38,12 +38,12 @@ echo "OK     scripts/preset_entries.py gives the presets' Mesh and Step control 
 # Every scene of the study's sweeps whose groups set Mesh entries of their
 # own is valid input on the presets' meshes (with a preset's 60 cells along
 # 175 nm the pad's end lay between vertices): the shaft lengths on each
-# preset, and the accurate preset's thicknesses, remnants and load-step check,
+# preset, and the accurate preset's thicknesses, remnants, load-step check and flow check,
 # files of its own.
-for check in "fast shaft" "sweep shaft" "accurate thickness shaft remnants steps"; do
+for check in "fast shaft" "sweep shaft" "accurate thickness shaft remnants steps flow"; do
   read -r preset sweeps <<< "$check"
   # shellcheck disable=SC2086 # the sweeps are words
   "$top/scripts/study.sh" --check --preset "$preset" $sweeps > "$work/check-$preset.txt" 2>&1 ||
     { cat "$work/check-$preset.txt"; fail "a scene of scripts/study.sh --preset $preset $sweeps is invalid input"; }
 done
-echo "OK     the shaft lengths on the fast, accurate and sweep presets and the accurate thicknesses, remnants and load-step check are valid input"
+echo "OK     the shaft lengths on the fast, accurate and sweep presets and the accurate thicknesses, remnants, load-step and flow checks are valid input"

@@ -156,3 +156,43 @@ table_row = next(l for l in md.splitlines() if l.startswith("| 60 | "))
 assert table_row.split(" | ")[3].strip(" |") == f"{b:.3f}", table_row
 PY
 echo "OK     the load-step check shows beside the study's runs, and the table keeps the study's values"
+
+# The check of the damped flow (copies of I-30 as it is and of III-60 with
+# its alpha* moved by -0.3 degrees, standing for runs with shorter pseudo
+# steps) has a section of its own beside the load-step check's, names the
+# pseudo step lengths of both, and leaves the table to the study.
+mkdir -p "$work/results/flow"
+for name in I-30 III-60; do
+  cp -r "$work/results/angles/$name" "$work/results/flow/$name"
+done
+/usr/bin/python3 - "$work/results/flow" <<'PY'
+import json, os, sys
+for name, shift in (("I-30", 0.), ("III-60", -0.3)):
+    path = os.path.join(sys.argv[1], name, "summary.json")
+    s = json.load(open(path))
+    s["parameters"]["Continuation"]["Pseudo step length"] = "0.25"
+    s["alpha_star_deg"] += shift
+    json.dump(s, open(path, "w"))
+PY
+/usr/bin/python3 "$top/scripts/report.py" --results "$work/results" --out "$work/doc" \
+  > /dev/null || fail "the report ran with the check of the damped flow"
+/usr/bin/python3 - "$work" <<'PY' || fail "the check of the damped flow in its section"
+import json, os, sys
+work = sys.argv[1]
+md = open(os.path.join(work, "doc", "results.md")).read()
+md = md[md.index("## α\\* of the three loading types"):]
+study = {n: json.load(open(os.path.join(work, "results", "angles", n, "summary.json")))
+         for n in ("I-30", "III-60")}
+section = md[md.index("## Convergence of the damped flow"):]
+section = section[:section.index("\n## ")] if "\n## " in section else section
+assert "## Load-step convergence" in md, "the load-step check is still reported"
+length = study["I-30"]["parameters"]["Continuation"]["Pseudo step length"]
+assert f"aimed at 0.25 cell lengths instead of the study's {length} " in section, section
+b = study["III-60"]["alpha_star_deg"]
+row = next(l for l in section.splitlines() if l.startswith("| III-60 |"))
+assert f"| {b:.4f} |" in row and f"| {b - 0.3:.4f} |" in row and "| -0.3000 |" in row, row
+assert "1 of 2 entries within 0.01°; moved by more: III-60." in section, section
+table_row = next(l for l in md.splitlines() if l.startswith("| 60 | "))
+assert table_row.split(" | ")[3].strip(" |") == f"{b:.3f}", table_row
+PY
+echo "OK     the check of the damped flow shows in its own section, and the table keeps the study's values"
