@@ -7,6 +7,11 @@ top=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED $*"; exit 1; }
+# The report on the results so far; $1 says with what, should it fail.
+report() {
+  /usr/bin/python3 "$top/scripts/report.py" --results "$work/results" --out "$work/doc" \
+    > /dev/null || fail "the report ran$1"
+}
 
 python3 "$top/scripts/sweep.py" -j 2 --output "$work/results" "$top/tests/small_sweep.json" \
   > "$work/sweep.log" 2>&1 || { cat "$work/sweep.log"; fail "the sweep ran"; }
@@ -57,8 +62,7 @@ complete=$(sed -n 's/.* \([0-9]*\) already complete.*/\1/p' "$work/resumed.log")
   { cat "$work/stop.log" "$work/resumed.log"; fail "the interrupted sweep goes on where it stopped"; }
 echo "OK     Ctrl-C stops a sweep after $started of 6 scenes (exit 130); run again, it does the rest"
 
-/usr/bin/python3 "$top/scripts/report.py" --results "$work/results" --out "$work/doc" \
-  > /dev/null || fail "the report ran"
+report ""
 [ -s "$work/doc/results.md" ] && [ -s "$work/doc/results/alpha_star_types.png" ] \
   || fail "the report writes results.md and the figures"
 echo "OK     the report writes results.md and the figures"
@@ -92,8 +96,7 @@ s = json.load(open(sys.argv[1]))
 s["alpha_star_deg"] += 0.5
 json.dump(s, open(sys.argv[1], "w"))
 PY
-/usr/bin/python3 "$top/scripts/report.py" --results "$work/results" --out "$work/doc" \
-  > /dev/null || fail "the report ran with a finer run"
+report " with a finer run"
 /usr/bin/python3 - "$work" <<'PY' || fail "the finer run in the table and its section"
 import json, os, sys
 work = sys.argv[1]
@@ -131,8 +134,7 @@ for name, shift in (("I-30", 0.), ("III-60", 0.02), ("III-90", None)):
         s["alpha_star_deg"] += shift
     json.dump(s, open(path, "w"))
 PY
-/usr/bin/python3 "$top/scripts/report.py" --results "$work/results" --out "$work/doc" \
-  > /dev/null || fail "the report ran with the load-step check"
+report " with the load-step check"
 /usr/bin/python3 - "$work" <<'PY' || fail "the load-step check in its section"
 import json, os, sys
 work = sys.argv[1]
@@ -174,8 +176,7 @@ for name, shift in (("I-30", 0.), ("III-60", -0.3)):
     s["alpha_star_deg"] += shift
     json.dump(s, open(path, "w"))
 PY
-/usr/bin/python3 "$top/scripts/report.py" --results "$work/results" --out "$work/doc" \
-  > /dev/null || fail "the report ran with the check of the damped flow"
+report " with the check of the damped flow"
 /usr/bin/python3 - "$work" <<'PY' || fail "the check of the damped flow in its section"
 import json, os, sys
 work = sys.argv[1]
