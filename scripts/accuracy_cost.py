@@ -28,7 +28,8 @@ SCENES = {
 }
 
 
-def case(p, cells, q, levels=0, band=None, max_step=None, theta=None, interval=None, easy=None):
+def case(p, cells, q, levels=0, band=None, max_step=None, theta=None, interval=None, easy=None,
+         flow=None):
     name = f"p{p}-{cells[0]}x{cells[1]}-q{q}"
     s = {"Mesh/Polynomial degree": p, "Mesh/Cells along length": cells[0],
          "Mesh/Cells through height": cells[1], "Mesh/Pad quadrature points": q}
@@ -50,6 +51,9 @@ def case(p, cells, q, levels=0, band=None, max_step=None, theta=None, interval=N
     if easy is not None:
         name += f"-e{easy}"
         s["Step control/Easy iterations"] = easy
+    if flow is not None:
+        name += f"-f{flow}"
+        s["Continuation/Pseudo step length"] = 1 / flow
     return name, s
 
 
@@ -72,6 +76,9 @@ def cases(scene):
     # parameters/sweep.prm: the band of 2 nm, the mesh checked every second
     # step, steps that grow after up to 8 Newton iterations.
     c += [case(2, (60, 3), 4, levels=2, band=2, interval=2, easy=8)]
+    # parameters/accurate.prm: its damped flow in pseudo steps of 1/64 cell
+    # length (doc/results.md, "Convergence of the damped flow").
+    c += [case(2, (60, 3), 6, levels=2, flow=64)]
     # What the bulk error estimate adds to the accurate preset.
     c += [case(2, (60, 3), 6, levels=2, theta=t) for t in (1, 0.1)]
     return c
@@ -171,6 +178,8 @@ def describe(name):
             text += f", mesh checked every {p[1:]} steps"
         elif p[0] == "e":
             text += f", steps grow after up to {p[1:]} iterations"
+        elif p[0] == "f":
+            text += f", pseudo steps of 1/{p[1:]} cell length"
     return text
 
 
@@ -300,9 +309,10 @@ def report(doc, figure):
     print(f"accuracy_cost: wrote {doc} and {figure}")
 
 
-# The discretisation of each preset file (its Mesh and Step control entries).
+# The discretisation of each preset file (its Mesh and Step control entries
+# and its pseudo step length).
 PRESETS = {"fast.prm": "p1-120x6-q4-a1", "sweep.prm": "p2-60x3-q4-a2-b2-i2-e8",
-           "accurate.prm": "p2-60x3-q6-a2", "default.prm": "p2-240x12-q6"}
+           "accurate.prm": "p2-60x3-q6-a2-f64", "default.prm": "p2-240x12-q6"}
 
 
 def presets(summary):
@@ -327,8 +337,8 @@ def presets(summary):
         lines.append(f"- α\* within {bound}°{caveat}: {describe(n)}: errors {errors}; "
                      f"{sum(runs[s][n]['time'] for s in SCENES):.0f} s for both.")
     lines += ["", "The preset files (`parameters/`), whose Mesh and Step control entries "
-              "are these discretisations (`default.prm` is the reference study's uniform "
-              "mesh):", "",
+              "(and pseudo step length) are these discretisations (`default.prm` is the "
+              "reference study's uniform mesh):", "",
               "| preset | discretisation | " +
               " | ".join(f"{s} error α\* (°) | {s} time (s)" for s in SCENES) + " |",
               "|---|---|" + "---|---|" * len(SCENES)]

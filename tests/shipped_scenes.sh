@@ -21,7 +21,7 @@ PY
 done
 
 # scripts/study.sh runs a preset's sweeps with the preset's Mesh and Step
-# control entries, and with nothing else.
+# control entries and its pseudo step length, and with nothing else.
 entries() { /usr/bin/python3 "$top/scripts/preset_entries.py" "$spatula" "$top/parameters/$1.prm" | paste -d ' ' - -; }
 entries sweep > "$work/sweep-entries.txt" || fail "preset_entries.py sweep.prm"
 for want in "Mesh/Refinement band=2" "Mesh/Pad quadrature points=4" "Step control/Easy iterations=8"; do
@@ -30,10 +30,15 @@ done
 entries accurate > "$work/accurate-entries.txt" || fail "preset_entries.py accurate.prm"
 grep -qx -- "--set Step control/Easy iterations=4" "$work/accurate-entries.txt" ||
   fail "accurate.prm's load steps are not the defaults"
-if grep -v -e "^--set Mesh/" -e "^--set Step control/" "$work/sweep-entries.txt" "$work/accurate-entries.txt"; then
-  fail "a preset passes entries outside Mesh and Step control"
+grep -qx -- "--set Continuation/Pseudo step length=0.015625" "$work/accurate-entries.txt" ||
+  fail "study.sh would not pass accurate.prm's pseudo step length"
+grep -qx -- "--set Continuation/Pseudo step length=0.5" "$work/sweep-entries.txt" ||
+  fail "study.sh would not pass sweep.prm's (default) pseudo step length"
+if grep -v -e "^--set Mesh/" -e "^--set Step control/" -e "^--set Continuation/Pseudo step length=" \
+    "$work/sweep-entries.txt" "$work/accurate-entries.txt"; then
+  fail "a preset passes entries outside Mesh, Step control and the pseudo step length"
 fi
-echo "OK     scripts/preset_entries.py gives the presets' Mesh and Step control entries"
+echo "OK     scripts/preset_entries.py gives the presets' Mesh and Step control entries and pseudo step length"
 
 # Every scene of the study's sweeps whose groups set Mesh entries of their
 # own is valid input on the presets' meshes (with a preset's 60 cells along
