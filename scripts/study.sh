@@ -5,7 +5,7 @@
 # its figures. Interrupted, it resumes where it stopped.
 #
 #   scripts/study.sh                     the reference discretisation (240 x 12, degree 2)
-#   scripts/study.sh --preset accurate   the mesh and load steps of parameters/accurate.prm (or fast, sweep, default)
+#   scripts/study.sh --preset accurate   the mesh, load steps and pseudo steps of parameters/accurate.prm (or fast, sweep, default)
 #   scripts/study.sh --preset p1         240 x 12 cells of degree 1, 4 pad points
 #   scripts/study.sh --preset accurate angles   only the sweeps named (angles, thickness, shaft, remnants)
 #   scripts/study.sh --preset accurate steps    the load-step check (steps-accurate.json: Types II and III
@@ -38,9 +38,9 @@ case $preset in
     note="Preset p1: 240 x 12 cells of degree 1, 4 Gauss points per pad face." ;;
   default|fast|accurate|sweep)
     [ -f "parameters/$preset.prm" ] || { echo "study: no parameters/$preset.prm"; exit 2; }
-    # The preset's discretisation: its Mesh and Step control entries.
+    # The preset's discretisation: its Mesh and Step control entries and pseudo step length.
     mapfile -t mesh < <(/usr/bin/python3 scripts/preset_entries.py build/spatula "parameters/$preset.prm")
-    note="Preset $preset: the mesh and load steps of parameters/$preset.prm."
+    note="Preset $preset: the mesh, load steps and pseudo steps of parameters/$preset.prm."
     if [ "$preset" = sweep ]; then
       caveat="Types II and III at 45-90 degrees are not converged on this preset (doc/performance.md); use --preset accurate for them."
       echo "study: $caveat"
