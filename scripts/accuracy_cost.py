@@ -12,7 +12,7 @@ writes doc/accuracy-cost.md and doc/results/accuracy-cost.png: the errors
 against the finest case of each scene (the reference; the table shows how
 its neighbours approach it), the wall time, and the Pareto front (the cases
 no other case beats in both error and time). Not part of ctest. The whole
-grid (48 runs) took 18 min with -j 2 on the 2-core machine.
+grid (50 runs) took 19 min with -j 2 on the 2-core machine.
 """
 import argparse
 import json
