@@ -16,15 +16,15 @@ import sys
 
 import spatula_run
 
-SECTIONS = ("Mesh", "Step control")
-# The continuation's other entries (the detached and contact-loss fractions,
-# viscosity, push) belong to the protocol, not to its resolution.
-FLOW = ("Continuation", "Pseudo step length")
+# Whole subsections (None), or the named entries of one: the continuation's
+# other entries (the detached and contact-loss fractions, viscosity, push)
+# belong to the protocol, not to its resolution.
+DISCRETISATION = {"Mesh": None, "Step control": None, "Continuation": ("Pseudo step length",)}
 
 spatula, preset = sys.argv[1], sys.argv[2]
 listing = json.loads(subprocess.run([spatula, "--print-parameters", "json", preset],
                                     capture_output=True, text=True, check=True).stdout)
 print("\n".join(spatula_run.sets({f"{section}/{name}": entry["value"]
-                                  for section in SECTIONS
-                                  for name, entry in listing[section].items()}
-                                 | {"/".join(FLOW): listing[FLOW[0]][FLOW[1]]["value"]})))
+                                  for section, names in DISCRETISATION.items()
+                                  for name, entry in listing[section].items()
+                                  if names is None or name in names})))
