@@ -24,6 +24,8 @@ namespace spatula
     c.transfer(fold_ahead);
     c.transfer(foretold);
     c.transfer(cuts);
+    c.transfer(cut_size);
+    c.transfer(cut_off);
     c.transfer(failures);
   }
 
@@ -66,9 +68,20 @@ namespace spatula
     // real one (see accepted()), so that it cannot be on the branch it
     // started from. Either way the instability must be bracketed.
     const bool past_fold = s.fold_ahead > 0. && ds > s.fold_ahead;
+    // Newton ending farther from the predictor than the predictor went is
+    // a kink of the path or a leap, and cutting the step tells which: at a
+    // kink it ends off the predictor by O(ds), across a leap by what the
+    // leap spans, however short the step. (Type III at 75 deg with three
+    // levels at the front: departures 0.97, 1.26 and 2.43 at steps of 0.44,
+    // 0.36 and 0.18 nm, each 0.43-0.45 nm off the predictor in l2 norm,
+    // and the last one was taken.) The test sits halfway, on a log scale,
+    // between the two: off by more than sqrt(ds / cut size) times as much.
+    const bool persists = o.converged && o.departure > 1. && s.cut_off > 0. &&
+                          ds < s.cut_size &&
+                          o.off_predictor > s.cut_off * std::sqrt(ds / s.cut_size);
     const bool jumped =
       o.converged &&
-      (std::abs(o.released) > jump_energy || o.leapt || past_fold ||
+      (std::abs(o.released) > jump_energy || o.leapt || past_fold || persists ||
        (s.peel_rate >= 0. &&
         std::abs(o.Pi_a_change) > jump_energy + prm.jump_peel_rate * s.peel_rate * ds));
     if (o.converged && !jumped)
@@ -76,6 +89,11 @@ namespace spatula
 
     ++s.cuts;
     s.failures.emplace_back(ds, alpha_before);
+    if (o.converged)
+      {
+        s.cut_size = ds;
+        s.cut_off  = o.off_predictor;
+      }
     if (s.bracketing_snap ? !control.at_minimum() : !control.at_jump_size())
       {
         control.cut();
@@ -101,6 +119,8 @@ namespace spatula
     s.fold_ahead      = foretold >= 0. && nearer ? foretold : -1.;
     s.foretold        = foretold;
     s.cuts            = 0;
+    s.cut_size        = -1.;
+    s.cut_off         = -1.;
     control.succeeded(iterations);
   }
 
@@ -139,6 +159,8 @@ namespace spatula
     s.peel_rate     = -1.;
     s.fold_ahead    = -1.;
     s.foretold      = -1.;
+    s.cut_size      = -1.;
+    s.cut_off       = -1.;
   }
 
   double LoadStepper::alpha_star_change(const double ds, const double alpha_d) const

@@ -223,12 +223,15 @@ namespace spatula
         outcome.released       = candidate.released;
         outcome.Pi_a_change    = candidate.Pi_a - state.energy.Pi_a;
         outcome.velocity_ratio = attempt.velocity_ratio;
+        outcome.departure      = attempt.departure;
+        outcome.off_predictor  = attempt.off_predictor;
         outcome.leapt          = attempt.newton.converged &&
                         (ends_contact(candidate) ||
                          attempt.departure > prm.step_control.leap_departure ||
                          attempt.velocity_ratio * prm.step_control.leap_velocity_drop < 1.);
         if (debug && attempt.newton.converged)
           std::cerr << "  step to " << next.parameter() << ": departure " << attempt.departure
+                    << " (" << attempt.off_predictor << " nm)"
                     << ", velocity ratio " << attempt.velocity_ratio << ", fold ahead "
                     << stepper.fold_ahead() << ", released " << candidate.released
                     << ", Pi_a change " << outcome.Pi_a_change << ", F " << candidate.F_res
@@ -321,7 +324,8 @@ namespace spatula
         Vector<double> off = attempt.u, along = predicted;
         off -= predicted;
         along -= state.u;
-        attempt.departure = off.l2_norm() / along.l2_norm();
+        attempt.departure     = off.l2_norm() / along.l2_norm();
+        attempt.off_predictor = off.linfty_norm();
         // The tangent velocity there, from the factorisation Newton ended
         // with: it grows without bound towards a limit point, so a step
         // that passed one lands where it is far smaller.

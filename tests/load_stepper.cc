@@ -3,7 +3,9 @@
 // lies at or beyond s_fold (exactly at it for a = 0); a converged, quiet step
 // past the foretold fold is cut like a leap, one short of it is accepted; a
 // fold is taken only where a step foretells it nearer than the step before,
-// as towards a limit point.
+// as towards a limit point. A step cut after it converged far from its
+// predictor, whose retry lands as far off the predictor again, leapt; one
+// whose retry lands off it in proportion to its size is at a kink.
 
 #include <spatula/load_stepper.h>
 
@@ -20,6 +22,15 @@ namespace
     LoadStepper::Outcome o;
     o.converged      = true;
     o.velocity_ratio = velocity_ratio;
+    return o;
+  }
+
+  /// Converged off the predictor: departure (relative) and distance (nm).
+  LoadStepper::Outcome off(const double departure, const double distance)
+  {
+    LoadStepper::Outcome o = quiet(1.);
+    o.departure            = departure;
+    o.off_predictor        = distance;
     return o;
   }
 } // namespace
@@ -78,4 +89,30 @@ int main()
                  testing::values(stepper.fold_ahead()));
   stepper.restart();
   testing::check(stepper.fold_ahead() < 0., "a restart after a jump forgets the fold");
+
+  // The leap that Type III at 75 deg made on three levels at the front
+  // (doc/model.md, sign 7): a step of 0.356 nm cut for the energy it
+  // released (1.70 aJ against 1.5), its retry of 0.178 nm 1.389 nm off the
+  // predictor against 1.440, with a departure of 2.43.
+  LoadStepper leap(prm, false, 1.5, 0);
+  LoadStepper::Outcome released = off(1.26, 1.440);
+  released.released             = 1.70;
+  testing::check(leap.classify(released, 0.356, 0.) == LoadStepper::Verdict::cut,
+                 "a step that released more than the jump energy is cut");
+  testing::check(leap.classify(off(2.43, 1.389), 0.178, 0.) == LoadStepper::Verdict::cut,
+                 "its retry, off the predictor by as much, is cut too");
+  testing::check(leap.classify(off(0.26, 0.076), 0.089, 0.) == LoadStepper::Verdict::accept,
+                 "the next retry, close to its predictor, is taken");
+  LoadStepper kink(prm, false, 1.5, 0);
+  kink.classify(released, 0.356, 0.);
+  testing::check(kink.classify(off(2.43, 0.72), 0.178, 0.) == LoadStepper::Verdict::accept,
+                 "at a kink the retry lands half as far off in half the step, and is taken");
+  kink.classify(released, 0.356, 0.);
+  testing::check(kink.classify(off(0.9, 1.389), 0.178, 0.) == LoadStepper::Verdict::accept,
+                 "as is a retry that departs less than its predictor moved");
+  LoadStepper after(prm, false, 1.5, 0);
+  after.classify(released, 0.356, 0.);
+  after.accepted(3, quiet(1.), 0.1);
+  testing::check(after.classify(off(2.43, 1.389), 0.05, 0.) == LoadStepper::Verdict::accept,
+                 "an accepted step forgets the cut one");
 }

@@ -45,6 +45,10 @@ namespace spatula
       /// foretold, as towards a limit point; none (-1) otherwise.
       double             fold_ahead = -1.;
       unsigned int       cuts      = 0;
+      /// The last attempt from the present state that converged and was
+      /// cut: its size and max |u - predictor|; none (-1).
+      double             cut_size = -1.;
+      double             cut_off  = -1.;
       /// The failed steps since the last jump: step size, alpha before.
       std::vector<std::pair<double, double>> failures;
 
@@ -83,6 +87,9 @@ namespace spatula
       double Pi_a_change = 0.;
       /// |du/ds| at its solution over |du/ds| at the last state.
       double velocity_ratio = 1.;
+      /// |u - predictor| / |predictor - last state| (l2), and max |u - predictor| (nm).
+      double departure     = 0.;
+      double off_predictor = 0.;
     };
 
     /**

@@ -44,6 +44,8 @@ namespace spatula
       /// |u - predictor| / |predictor - converged state| (l2), where the
       /// caller measured it (0 otherwise).
       double                 departure = 0.;
+      /// max |u - predictor| (nm), where departure was measured.
+      double                 off_predictor = 0.;
       /// |du/ds| there / |du/ds| at the converged state (1 if not measured).
       double                 velocity_ratio = 1.;
       /// Converged only with the pad points held on their branches.
