@@ -72,9 +72,9 @@ namespace spatula
     // a kink of the path or a leap, and cutting the step tells which: at a
     // kink it ends off the predictor by O(ds), across a leap by what the
     // leap spans, however short the step. (Type III at 75 deg with three
-    // levels at the front: departures 0.97, 1.26 and 2.43 at steps of 0.44,
-    // 0.36 and 0.18 nm, each 0.43-0.45 nm off the predictor in l2 norm,
-    // and the last one was taken.) The test sits halfway, on a log scale,
+    // levels at the front: steps of 0.36 and 0.18 nm with departures 1.26
+    // and 2.43 ended 1.44 and 1.39 nm off the predictor in max norm, and
+    // the second was taken.) The test sits halfway, on a log scale,
     // between the two: off by more than sqrt(ds / cut size) times as much.
     const bool persists = o.converged && o.departure > 1. && s.cut_off > 0. &&
                           ds < s.cut_size &&
