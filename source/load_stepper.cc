@@ -63,7 +63,8 @@ namespace spatula
     // A converged step may still have leapt over an instability: it then
     // releases energy that a quasi-static step cannot, or, when the pad
     // slides during the snap and friction books that energy, it loses the
-    // contact, or loses adhesion far faster than the step before; or it
+    // contact, or loses adhesion far faster than the step before; or Newton
+    // went far from the predictor, or du/ds fell steeply; or it
     // went past the fold that the last step foretold, which lies beyond the
     // real one (see accepted()), so that it cannot be on the branch it
     // started from. Either way the instability must be bracketed.
@@ -81,7 +82,9 @@ namespace spatula
                           o.off_predictor > s.cut_off * std::sqrt(ds / s.cut_size);
     const bool jumped =
       o.converged &&
-      (std::abs(o.released) > jump_energy || o.leapt || past_fold || persists ||
+      (std::abs(o.released) > jump_energy || o.ends_contact ||
+       o.departure > prm.leap_departure || o.velocity_ratio * prm.leap_velocity_drop < 1. ||
+       past_fold || persists ||
        (s.peel_rate >= 0. &&
         std::abs(o.Pi_a_change) > jump_energy + prm.jump_peel_rate * s.peel_rate * ds));
     if (o.converged && !jumped)

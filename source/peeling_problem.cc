@@ -225,10 +225,7 @@ namespace spatula
         outcome.velocity_ratio = attempt.velocity_ratio;
         outcome.departure      = attempt.departure;
         outcome.off_predictor  = attempt.off_predictor;
-        outcome.leapt          = attempt.newton.converged &&
-                        (ends_contact(candidate) ||
-                         attempt.departure > prm.step_control.leap_departure ||
-                         attempt.velocity_ratio * prm.step_control.leap_velocity_drop < 1.);
+        outcome.ends_contact   = attempt.newton.converged && ends_contact(candidate);
         if (debug && attempt.newton.converged)
           std::cerr << "  step to " << next.parameter() << ": departure " << attempt.departure
                     << " (" << attempt.off_predictor << " nm)"

@@ -80,9 +80,8 @@ namespace spatula
       bool   converged = false;
       /// The energy it released (aJ).
       double released = 0.;
-      /// The driver's own signs of a leap: lost the load-bearing contact,
-      /// went far from the predictor, or du/ds fell steeply.
-      bool   leapt = false;
+      /// It lost the load-bearing contact (the driver's records tell).
+      bool   ends_contact = false;
       /// How far Pi_a moved (aJ).
       double Pi_a_change = 0.;
       /// |du/ds| at its solution over |du/ds| at the last state.
