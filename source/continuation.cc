@@ -61,6 +61,12 @@ namespace spatula
   // at 15-47 each. Where the last pseudo step converged only held, points are
   // switching, and plain probes failed at every viscosity below it
   // (Type II at 60 deg, accurate preset: the flow stalled).
+  // Newton starts a pseudo step from the last state moved as far again
+  // as the viscosity aims to move it (overdamped, the move goes as 1/c),
+  // unheld; should that fail, from the last state as above, so that a
+  // pseudo step that converged from there still does. From the
+  // extrapolated start alone, four suite runs failed or changed
+  // (doc/performance.md).
   template <int dim>
   bool PseudoTransientContinuation<dim>::pass(const Level          &next,
                                               const Vector<double> &unstable_mode,
@@ -83,11 +89,11 @@ namespace spatula
     if (jump.limit_point())
       push_downhill(system, next, unstable_mode, cp.initial_push * pseudo_length, reference);
     const unsigned int n = state.u.size();
-    Vector<double>     f_previous(n), f_now(n), du(n);
+    Vector<double>     f_previous(n), f_now(n), du(n), move(n);
     unsigned int       since_try = 0;
     double             farthest = 0., failed_at = 0., stride = pseudo_length;
     double             converged_at = 0.;
-    bool               started = false, searched = false, switching = false;
+    bool               started = false, searched = false, switching = false, aimed = false;
 
     for (jump.pseudo_steps = 0; jump.pseudo_steps < cp.max_pseudo_steps; ++jump.pseudo_steps)
       {
@@ -97,10 +103,22 @@ namespace spatula
         // Which solves are held, and why: above the function.
         const bool probe = c < converged_at && !switching;
         const bool held  = !probe && (started || searched || c == cp.initial_viscosity);
-        const Attempt a = system.solve_from(reference, next, c, &reference, 10, held);
-        iterations += a.newton.iterations;
+        Attempt    a;
+        if (aimed)
+          {
+            Vector<double> start = reference;
+            start += move;
+            a = system.solve_from(start, next, c, &reference, 10);
+            iterations += a.newton.iterations;
+          }
+        if (!aimed || !a.newton.converged)
+          {
+            a = system.solve_from(reference, next, c, &reference, 10, held);
+            iterations += a.newton.iterations;
+          }
         if (!a.newton.converged)
           {
+            aimed     = false;
             failed_at = c;
             c *= 4.;
             if (c > 1e6 * cp.initial_viscosity)
@@ -122,6 +140,8 @@ namespace spatula
         du = a.u;
         du -= state.u;
         jump.viscous_work += w * 0.5 * ((f_previous * du) + (f_now * du));
+        move = a.u;
+        move -= reference;
         const Candidate now = balance.judge(a.u);
         balance.advance(state, a.u, next, now, true);
         f_previous         = f_now;
@@ -140,8 +160,11 @@ namespace spatula
         farthest = std::max(farthest, moved);
         const bool free = now.contact_length == 0.;
         stride          = free ? std::min(2. * stride, 64. * pseudo_length) : pseudo_length;
+        const double c_before = c;
         c        = std::max(c * std::clamp(moved / stride, 0.1, 4.), 2. * failed_at);
         failed_at *= 0.5;
+        move *= c_before / c;
+        aimed = !switching;
         // A line after the first pseudo step says that a continuation runs
         // (and lets a test signal one in the middle), then one every 25.
         if (prm.output.verbose && (jump.pseudo_steps == 0 || (jump.pseudo_steps + 1) % 25 == 0))

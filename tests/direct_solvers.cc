@@ -8,6 +8,13 @@
 // cut, instead of an exception. Whole runs to detachment with KLU and MUMPS
 // follow UMFPACK's: the same status, alpha* and number of steps. `auto`
 // takes KLU below its threshold of unknowns and MUMPS from there.
+// The whole runs pull at 30 deg, the reference scene's angle. At the
+// defaults' 90 deg this mesh passes 36 instabilities before d, and the
+// damped flow's landing at ubar = 32.264 nm ends with a residual at the
+// tolerance: round-off decides whether Newton takes 0 or 1 iteration there,
+// and with it whether the next load step converges, so that runs with
+// different solvers part there (alpha* 2e-4 deg apart) whatever the solver's
+// accuracy.
 
 #include <deal.II/lac/sparsity_pattern.h>
 
@@ -134,11 +141,12 @@ int main()
                    spatula::DirectSolver::chosen(Kind::umfpack, threshold) == Kind::umfpack,
                  "auto: KLU below the threshold, MUMPS from it; a named solver is kept");
 
-  const auto umfpack = testing::coarse_run("run-UMFPACK", {"Solver/Direct solver=UMFPACK"});
+  const std::string at_30   = "Loading/Peeling angle=30";
+  const auto        umfpack = testing::coarse_run("run-UMFPACK", {"Solver/Direct solver=UMFPACK", at_30});
   for (const auto &[kind, name] : solvers)
     if (kind != Kind::umfpack)
       {
-        const auto run = testing::coarse_run("run-" + name, {"Solver/Direct solver=" + name});
+        const auto run = testing::coarse_run("run-" + name, {"Solver/Direct solver=" + name, at_30});
         testing::check(
           run.status == "detached" && umfpack.status == "detached" &&
             std::abs(run.events.alpha_star - umfpack.events.alpha_star) < 1e-4 &&

@@ -7,8 +7,9 @@
 # were not retried with the pad points held, and Type II's flow stalled there
 # when a pseudo step below the last converged viscosity was solved plain also
 # where that step had needed held branches (doc/model.md, "Continuation").
-# Type III on the sweep preset's mesh lands only after more than 400 pseudo
-# steps, the continuation's former cap, at which it failed.
+# Type III on the sweep preset's mesh landed only after more than 400 pseudo
+# steps, the continuation's former cap, at which it failed; since each
+# pseudo step starts from the last one's move it lands in under 200.
 source "$(dirname "$0")/run_test.sh"
 export OPENBLAS_NUM_THREADS=1
 status=0
@@ -22,7 +23,7 @@ peeling=()
   --set "Output/Checkpoint interval=0" --set "Output/Timings=false" \
   "$top/parameters/$preset.prm" > "$work/run-$type-$preset.txt" 2>&1 ||
   { tail "$work/run-$type-$preset.txt"; echo "FAILED the run of Type $type, $preset preset"; status=1; continue; }
-/usr/bin/python3 - "$work/run-$type-$preset/summary.json" "$preset" <<'PY' || status=1
+/usr/bin/python3 - "$work/run-$type-$preset/summary.json" <<'PY' || status=1
 import json, sys
 s = json.load(open(sys.argv[1]))
 failed = False
@@ -46,9 +47,6 @@ check(last is not None and last["ends_contact"] and d is not None and
       "(first limit point %s deg)" %
       (d and round(d["ubar_nm"], 3), first and round(first["ubar_nm"], 3),
        round(s.get("alpha_star_deg") or 0, 3), first and round(first["alpha_deg"], 3)))
-if sys.argv[2] == "sweep":
-    check(first is not None and first["pseudo_steps"] > 400,
-          "the landing takes more than 400 pseudo steps (%s)" % (first and first["pseudo_steps"]))
 sys.exit(1 if failed else 0)
 PY
 done
