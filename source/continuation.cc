@@ -29,6 +29,33 @@ namespace spatula
       if (system.residual(pushed, R))
         u = pushed;
     }
+
+    /// One pseudo step at viscosity c: Newton from `reference` moved by
+    /// `aim`, unheld, if there is one; should that fail, or without one,
+    /// from `reference` itself, held as asked.
+    template <int dim>
+    typename NonlinearProblem<dim>::Attempt
+    pseudo_step(NonlinearProblem<dim>               &system,
+                const typename LoadPath<dim>::Level &next,
+                const Vector<double>                &reference,
+                const Vector<double>                *aim,
+                const double                         c,
+                const bool                           held,
+                unsigned int                        &iterations)
+    {
+      if (aim)
+        {
+          Vector<double> start = reference;
+          start += *aim;
+          const auto a = system.solve_from(start, next, c, &reference, 10);
+          iterations += a.newton.iterations;
+          if (a.newton.converged)
+            return a;
+        }
+      const auto a = system.solve_from(reference, next, c, &reference, 10, held);
+      iterations += a.newton.iterations;
+      return a;
+    }
   } // namespace
 
   template <int dim>
@@ -103,19 +130,8 @@ namespace spatula
         // Which solves are held, and why: above the function.
         const bool probe = c < converged_at && !switching;
         const bool held  = !probe && (started || searched || c == cp.initial_viscosity);
-        Attempt    a;
-        if (aimed)
-          {
-            Vector<double> start = reference;
-            start += move;
-            a = system.solve_from(start, next, c, &reference, 10);
-            iterations += a.newton.iterations;
-          }
-        if (!aimed || !a.newton.converged)
-          {
-            a = system.solve_from(reference, next, c, &reference, 10, held);
-            iterations += a.newton.iterations;
-          }
+        const Attempt a =
+          pseudo_step(system, next, reference, aimed ? &move : nullptr, c, held, iterations);
         if (!a.newton.converged)
           {
             aimed     = false;
