@@ -88,11 +88,11 @@ namespace spatula
   // at 15-47 each. Where the last pseudo step converged only held, points are
   // switching, and plain probes failed at every viscosity below it
   // (Type II at 60 deg, accurate preset: the flow stalled).
-  // Newton starts a pseudo step from the last state moved as far again
-  // as the viscosity aims to move it (overdamped, the move goes as 1/c),
-  // unheld; should that fail, from the last state as above, so that a
-  // pseudo step that converged from there still does. From the
-  // extrapolated start alone, four suite runs failed or changed
+  // After a pseudo step that converged plain, Newton starts the next from
+  // that state moved as far again as the viscosity aims to move it
+  // (overdamped, the move goes as 1/c), unheld; should that fail, from the
+  // last state as above, which is what a pseudo step converged from
+  // before. With no such fall-back, four suite runs failed or changed
   // (doc/performance.md).
   template <int dim>
   bool PseudoTransientContinuation<dim>::pass(const Level          &next,

@@ -9,12 +9,12 @@
 // follow UMFPACK's: the same status, alpha* and number of steps. `auto`
 // takes KLU below its threshold of unknowns and MUMPS from there.
 // The whole runs pull at 30 deg, the reference scene's angle. At the
-// defaults' 90 deg this mesh passes 36 instabilities before d, and the
-// damped flow's landing at ubar = 32.264 nm ends with a residual at the
-// tolerance: round-off decides whether Newton takes 0 or 1 iteration there,
-// and with it whether the next load step converges, so that runs with
-// different solvers part there (alpha* 2e-4 deg apart) whatever the solver's
-// accuracy.
+// program's default of 90 deg this mesh passes 35 instabilities before d
+// (with UMFPACK), and the damped flow's landing at ubar = 32.264 nm ends
+// with a residual next to KINSOL's test of an initial guess (1e-11):
+// round-off decides whether Newton takes 0 or 1 iteration there, and with
+// it whether the next load step's first cut converges, so that runs with
+// different solvers part there (alpha* 2e-4 deg apart).
 
 #include <deal.II/lac/sparsity_pattern.h>
 

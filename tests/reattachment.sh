@@ -8,8 +8,8 @@
 # when a pseudo step below the last converged viscosity was solved plain also
 # where that step had needed held branches (doc/model.md, "Continuation").
 # Type III on the sweep preset's mesh landed only after more than 400 pseudo
-# steps, the continuation's former cap, at which it failed; since each
-# pseudo step starts from the last one's move it lands in under 200.
+# steps, the continuation's former cap, at which it failed; since the
+# pseudo steps start from the last one's move it lands in 180.
 source "$(dirname "$0")/run_test.sh"
 export OPENBLAS_NUM_THREADS=1
 status=0
