@@ -25,7 +25,8 @@ namespace spatula
                       update_values | update_quadrature_points | update_JxW_values)
         , grad_u(cell_quadrature.size())
         , u_face(face_quadrature.size())
-        , AG(fe.n_dofs_per_cell())
+        , G(fe.n_dofs_per_cell() * cell_quadrature.size())
+        , AG(fe.n_dofs_per_cell() * cell_quadrature.size())
       {}
 
       Scratch(const Scratch &s)
@@ -39,7 +40,9 @@ namespace spatula
       FEFaceValues<dim>           face_values;
       std::vector<Tensor<2, dim>> grad_u;
       std::vector<Tensor<1, dim>> u_face;
-      /// A : grad N_j JxW of one quadrature point, for each shape function j.
+      /// grad N_j and A : grad N_j JxW of every shape function j (row) at
+      /// every quadrature point q (column), G[j * n_q + q].
+      std::vector<Tensor<1, dim>> G;
       std::vector<Tensor<2, dim>> AG;
     };
 
@@ -92,9 +95,7 @@ namespace spatula
     const FEValuesExtractors::Vector displacement(0);
 
     copy.ok = true;
-    if (want_matrix)
-      copy.K = 0;
-    else
+    if (!want_matrix)
       copy.R = 0;
     cell->get_dof_indices(copy.dofs);
 
@@ -102,9 +103,11 @@ namespace spatula
     fv.reinit(cell);
     fv[displacement].get_function_gradients(u, scratch.grad_u);
 
-    Tensor<2, dim> P;
-    Tensor<4, dim> A;
-    auto          &AG = scratch.AG;
+    Tensor<2, dim>     P;
+    Tensor<4, dim>     A;
+    auto              &G   = scratch.G;
+    auto              &AG  = scratch.AG;
+    const unsigned int n_q = fv.n_quadrature_points;
     for (const unsigned int q : fv.quadrature_point_indices())
       {
         const Tensor<2, dim> F = unit_symmetric_tensor<dim>() + scratch.grad_u[q];
@@ -126,24 +129,35 @@ namespace spatula
         for (unsigned int j = 0; j < n; ++j)
           {
             const unsigned int    cj = fe.system_to_component_index(j).first;
-            const Tensor<1, dim> &G  = fv.shape_grad(j, q);
+            const Tensor<1, dim> &Gj = fv.shape_grad(j, q);
+            G[j * n_q + q]           = Gj;
             for (unsigned int i = 0; i < dim; ++i)
               for (unsigned int J = 0; J < dim; ++J)
                 {
                   double s = 0;
                   for (unsigned int L = 0; L < dim; ++L)
-                    s += A[i][J][cj][L] * G[L];
-                  AG[j][i][J] = s * JxW;
+                    s += A[i][J][cj][L] * Gj[L];
+                  AG[j * n_q + q][i][J] = s * JxW;
                 }
           }
-        for (unsigned int i = 0; i < n; ++i)
-          {
-            const unsigned int    ci = fe.system_to_component_index(i).first;
-            const Tensor<1, dim> &G  = fv.shape_grad(i, q);
-            for (unsigned int j = 0; j < n; ++j)
-              copy.K(i, j) += G * AG[j][ci];
-          }
       }
+    // Each entry summed over the points in a register and written once (the
+    // entry-by-point updates were most of an assembly), in the same order
+    // as point by point, so to the same bits.
+    if (want_matrix)
+      for (unsigned int i = 0; i < n; ++i)
+        {
+          const unsigned int    ci = fe.system_to_component_index(i).first;
+          const Tensor<1, dim> *Gi = &G[i * n_q];
+          for (unsigned int j = 0; j < n; ++j)
+            {
+              const Tensor<2, dim> *AGj = &AG[j * n_q];
+              double                s   = 0;
+              for (unsigned int q = 0; q < n_q; ++q)
+                s += Gi[q] * AGj[q][ci];
+              copy.K(i, j) = s;
+            }
+        }
 
     const unsigned int first = disc.pad.first_point_of_cell[cell->active_cell_index()];
     const auto &list = effects.all();

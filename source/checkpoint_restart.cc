@@ -57,6 +57,20 @@ namespace spatula
     if (c.loading() && n_dofs != disc.dof_handler.n_dofs())
       throw InputError("--resume: the checkpoint has " + std::to_string(n_dofs) +
                        " dofs, the scene " + std::to_string(disc.dof_handler.n_dofs()));
+    // KLU reuses the pivots of its last full factorisation through the
+    // load steps: the resumed run factorises the same matrix to pivot as
+    // the run that went on.
+    const auto          in_hand = nonlinear.pivoted_values();
+    std::vector<double> pivoted = in_hand ? *in_hand : std::vector<double>();
+    c.transfer(pivoted);
+    if (c.loading() && !pivoted.empty())
+      {
+        if (pivoted.size() != disc.sparsity_pattern.n_nonzero_elements())
+          throw InputError("--resume: the checkpoint's pivots are for " +
+                           std::to_string(pivoted.size()) + " matrix entries, the mesh has " +
+                           std::to_string(disc.sparsity_pattern.n_nonzero_elements()));
+        nonlinear.restore_pivots(pivoted);
+      }
 
     s.transfer(c);
     state.transfer(c, effects);

@@ -13,47 +13,52 @@
 
 namespace spatula
 {
+  bool DirectSolver::adopt(const dealii::SparsityPattern &sp)
+  {
+    if (&sp == pattern && sp.n_nonzero_elements() == pattern_entries)
+      return false;
+    const long n = sp.n_rows();
+    Ap.assign(n + 1, 0);
+    Ai.clear();
+    Ai.reserve(sp.n_nonzero_elements());
+    destination.resize(sp.n_nonzero_elements());
+    std::vector<std::pair<long, std::size_t>> row;
+    std::size_t                               position = 0;
+    for (long r = 0; r < n; ++r)
+      {
+        row.clear();
+        for (auto it = sp.begin(r); it != sp.end(r); ++it, ++position)
+          row.emplace_back(it->column(), position);
+        std::sort(row.begin(), row.end());
+        for (const auto &[column, p] : row)
+          {
+            destination[p] = Ai.size();
+            Ai.push_back(column);
+          }
+        Ap[r + 1] = Ai.size();
+      }
+    Ax.resize(Ai.size());
+    free_factors();
+    return true;
+  }
+
+  void DirectSolver::analyse_pattern(const dealii::SparsityPattern &sp)
+  {
+    analyse();
+    pattern         = &sp;
+    pattern_entries = sp.n_nonzero_elements();
+  }
+
   void DirectSolver::factorize(const dealii::SparseMatrix<double> &K)
   {
-    const auto &sp = K.get_sparsity_pattern();
-    const bool  fresh = &sp != pattern || sp.n_nonzero_elements() != pattern_entries;
-    if (fresh)
-      {
-        const long n = sp.n_rows();
-        Ap.assign(n + 1, 0);
-        Ai.clear();
-        Ai.reserve(sp.n_nonzero_elements());
-        destination.resize(sp.n_nonzero_elements());
-        std::vector<std::pair<long, std::size_t>> row;
-        std::size_t                               position = 0;
-        for (long r = 0; r < n; ++r)
-          {
-            row.clear();
-            for (auto it = sp.begin(r); it != sp.end(r); ++it, ++position)
-              row.emplace_back(it->column(), position);
-            std::sort(row.begin(), row.end());
-            for (const auto &[column, p] : row)
-              {
-                destination[p] = Ai.size();
-                Ai.push_back(column);
-              }
-            Ap[r + 1] = Ai.size();
-          }
-        Ax.resize(Ai.size());
-        free_factors();
-      }
-
-    std::size_t p = 0;
+    const auto &sp    = K.get_sparsity_pattern();
+    const bool  fresh = adopt(sp);
+    std::size_t p     = 0;
     for (auto it = K.begin(); it != K.end(); ++it, ++p)
       Ax[destination[p]] = it->value();
-
+    // Some analyses (MUMPS's scaling and pivot order) read the values too.
     if (fresh)
-      {
-        // Some analyses (MUMPS's scaling and pivot order) read the values too.
-        analyse();
-        pattern         = &sp;
-        pattern_entries = sp.n_nonzero_elements();
-      }
+      analyse_pattern(sp);
     factorize_numeric();
   }
 
@@ -190,29 +195,48 @@ namespace spatula
       {
         // The Jacobians of one pattern differ little from one to the next:
         // the pivot order of the last full factorisation serves again
-        // (klu_refactor, a third of the time) while the pivots keep their
-        // size; once the smallest has fallen a thousandfold against the
-        // largest since then, or one is zero, KLU pivots afresh.
-        const bool fresh = repivot;
-        repivot          = false;
-        if (numeric && !singular && !fresh &&
+        // (klu_refactor), through load steps too, while the pivots keep
+        // their size; once the smallest has fallen a thousandfold against
+        // the largest since then, or one is zero, KLU pivots afresh.
+        if (numeric && !singular &&
             klu_l_refactor(Ap.data(), Ai.data(), Ax.data(), symbolic, numeric, &common) &&
             common.status == KLU_OK &&
             klu_l_rcond(symbolic, numeric, &common) && common.rcond > 1e-3 * full_rcond)
           return;
+        factorize_afresh();
+      }
+
+      std::shared_ptr<const std::vector<double>> pivoted_values() const override
+      {
+        return pivoted;
+      }
+
+      void restore_pivots(const dealii::SparseMatrix<double> &K,
+                          const std::vector<double>          &values) override
+      {
+        const auto &sp    = K.get_sparsity_pattern();
+        const bool  fresh = adopt(sp);
+        if (values.size() != Ax.size())
+          throw std::runtime_error("KLU: " + std::to_string(values.size()) +
+                                   " pivoted values for a pattern of " +
+                                   std::to_string(Ax.size()) + " entries");
+        Ax = values;
+        if (fresh)
+          analyse_pattern(sp);
+        factorize_afresh();
+      }
+
+      void factorize_afresh()
+      {
         if (numeric)
           klu_l_free_numeric(&numeric, &common);
         numeric  = klu_l_factor(Ap.data(), Ai.data(), Ax.data(), symbolic, &common);
         singular = common.status == KLU_SINGULAR;
         full_rcond = numeric && klu_l_rcond(symbolic, numeric, &common) ? common.rcond : 0.;
+        pivoted    = std::make_shared<const std::vector<double>>(Ax);
         if (!numeric && !singular)
           throw std::runtime_error("KLU factorisation failed with status " +
                                    std::to_string(common.status));
-      }
-
-      void forget_pivots() override
-      {
-        repivot = true;
       }
 
       void free_factors() override
@@ -223,6 +247,7 @@ namespace spatula
           klu_l_free_symbolic(&symbolic, &common);
         numeric  = nullptr;
         symbolic = nullptr;
+        pivoted.reset();
       }
 
       mutable klu_l_common common;
@@ -230,8 +255,9 @@ namespace spatula
       klu_l_numeric       *numeric  = nullptr;
       bool                 singular   = false;
       double               full_rcond = 0.;
-      /// The next factorisation pivots afresh (forget_pivots).
-      bool                 repivot = false;
+      /// Ax at the last full factorisation, whose pivots are in use (shared:
+      /// a load step keeps those it started with at no cost).
+      std::shared_ptr<const std::vector<double>> pivoted;
     };
 
     /// MUMPS, multifrontal with BLAS-3 kernels, on one MPI rank. MPI is

@@ -214,6 +214,7 @@ namespace spatula
           return false;
         const double ds      = stepper.size(end_of_stage - state.level.parameter());
         const Level  next    = load_path.advanced(state.level, ds);
+        step_start           = {nonlinear.pivoted_values(), summary.n_mesh_changes};
         const Attempt attempt = solve_step(next, ds, stepper.last_resort());
         Candidate     candidate;
         if (attempt.newton.converged)
@@ -308,7 +309,6 @@ namespace spatula
   typename PeelingProblem<dim>::Attempt
   PeelingProblem<dim>::solve_step(const Level &next, const double ds, const bool last_resort)
   {
-    nonlinear.forget_pivots();
     const Vector<double> predicted = nonlinear.predict(next, ds);
     Attempt attempt = nonlinear.solve_from(predicted, next, 0., nullptr, 0, last_resort);
     if (attempt.newton.converged)
@@ -325,7 +325,13 @@ namespace spatula
         attempt.off_predictor = off.linfty_norm();
         // The tangent velocity there, from the factorisation Newton ended
         // with: it grows without bound towards a limit point, so a step
-        // that passed one lands where it is far smaller.
+        // that passed one lands where it is far smaller. Where the
+        // predictor itself passed, no factorisation belongs to this state.
+        if (attempt.newton.jacobian_setups == 0)
+          {
+            nonlinear.factorize_tangent(attempt.u, next);
+            attempt.newton.jacobian_setups = 1;
+          }
         Vector<double> velocity(state.u.size());
         nonlinear.tangent_velocity(velocity);
         attempt.velocity_ratio = velocity.l2_norm() / state.velocity.l2_norm();
@@ -399,7 +405,10 @@ namespace spatula
         if (interrupt::requested)
           {
             // Stopped in the continuation: the run ends before this step,
-            // which a resumed run takes again, counting it anew.
+            // which a resumed run takes again, counting it anew, and with
+            // the pivots it started with (the flow may have pivoted afresh).
+            if (step_start.pivots && step_start.mesh_changes == summary.n_mesh_changes)
+              nonlinear.restore_pivots(*step_start.pivots);
             stepper.undo_failure();
             --summary.n_step_cuts;
             summary.n_failed_iterations -= attempt.newton.iterations;

@@ -39,11 +39,20 @@ namespace spatula
 
     void factorize(const dealii::SparseMatrix<double> &K);
 
-    /// The next factorisation pivots afresh, as the first one after a
-    /// resume does: a solver that reuses the pivots of earlier matrices
-    /// (KLU) would otherwise give a resumed run other round-off. The
-    /// factors in hand still serve solves until then.
-    virtual void forget_pivots()
+    /// The values (in the solver's own order) of the matrix whose pivot
+    /// order the factorisations in hand reuse: KLU's last full
+    /// factorisation; empty for a solver that pivots every matrix afresh.
+    /// A checkpoint keeps them, so that a resumed run pivots as the run
+    /// that went on and gives the same round-off.
+    virtual std::shared_ptr<const std::vector<double>> pivoted_values() const
+    {
+      return nullptr;
+    }
+
+    /// Factorise the matrix of K's pattern with these values, taken by
+    /// pivoted_values() on the same mesh: the factorisations that follow
+    /// reuse its pivots.
+    virtual void restore_pivots(const dealii::SparseMatrix<double> &, const std::vector<double> &)
     {}
 
     /// rhs <- K^{-1} rhs. With `refine`, a solve improved by iterative
@@ -58,6 +67,12 @@ namespace spatula
     /// compressed columns, the same arrays are K^T.
     std::vector<long>   Ap, Ai;
     std::vector<double> Ax;
+
+    /// The arrays of pattern sp unless it is the one analysed (true if it
+    /// is not); then Ax is to be filled and analyse_pattern(sp) called.
+    bool adopt(const dealii::SparsityPattern &sp);
+    /// analyse(), and sp is the pattern in hand once it succeeded.
+    void analyse_pattern(const dealii::SparsityPattern &sp);
 
     virtual void analyse()         = 0;
     virtual void factorize_numeric() = 0;

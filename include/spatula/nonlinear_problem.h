@@ -84,12 +84,15 @@ namespace spatula
     /// The Jacobian at v, condensed (for checks; solves factorise their own).
     bool jacobian(const dealii::Vector<double> &v, dealii::SparseMatrix<double> &K) const;
 
-    /// The next factorisation pivots afresh (DirectSolver::forget_pivots):
-    /// at the start of each load step, so that a run resumed there gives
-    /// the same round-off as the run that went on.
-    void forget_pivots()
+    /// The pivots the factorisations reuse, for a checkpoint
+    /// (DirectSolver::pivoted_values), and the same restored on resume.
+    std::shared_ptr<const std::vector<double>> pivoted_values() const
     {
-      direct_solver->forget_pivots();
+      return direct_solver->pivoted_values();
+    }
+    void restore_pivots(const std::vector<double> &values)
+    {
+      direct_solver->restore_pivots(matrix, values);
     }
 
     /// Assemble and factorise the tangent at `at`, with the load term of

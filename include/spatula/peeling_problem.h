@@ -216,6 +216,13 @@ namespace spatula
     bool                                  output_failed = false;
     /// Path following has traced its branch.
     bool                                  traced = false;
+    /// The pivots KLU held when the load step in hand began, and on which
+    /// mesh: a run stopped in that step's continuation goes back to them.
+    struct
+    {
+      std::shared_ptr<const std::vector<double>> pivots;
+      unsigned int                               mesh_changes = 0;
+    } step_start;
     /// For ParaView: the states that may be b (the first alpha maximum, seen
     /// a step after it; Pi_a leaving -Pi_a0) and c (known only at the end),
     /// and the state before the last step.
