@@ -327,6 +327,7 @@ namespace spatula
         // with: it grows without bound towards a limit point, so a step
         // that passed one lands where it is far smaller. Where the
         // predictor itself passed, no factorisation belongs to this state.
+        // Counted as set up, so that accept() does not factorise it again.
         if (attempt.newton.jacobian_setups == 0)
           {
             nonlinear.factorize_tangent(attempt.u, next);
