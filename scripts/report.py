@@ -344,6 +344,7 @@ def main():
     md += remnants_section(runs)
     md += steps_section(runs)
     md += flow_section(runs)
+    md += fold75_section(runs)
 
     shaft = runs.get("shaft", {})
     if shaft:
@@ -465,6 +466,49 @@ def flow_section(runs):
                           "resolved more finely belongs to its discretisation, not to the "
                           "quasi-static limit the flow stands for."),
         lambda h: f"pseudo steps {h:g}", lambda hs: f"Pseudo step lengths {hs}.")
+
+
+def fold75_section(runs):
+    """Types II and III at 75 degrees again with other sticking penalties and
+    shorter load steps (`fold75-accurate.json`): the state their first fold
+    comes in, where the flow lands after it and alpha* at the snap-off, beside
+    the study's run and its load-step check."""
+    fold = runs.get("fold75", {})
+    if not fold:
+        return []
+    rows = [("study", r) for n, r in runs.get("angles", {}).items() if n in ("II-75", "III-75")]
+    rows += [("load-step check", r) for n, r in runs.get("steps", {}).items()
+             if n in ("II-75", "III-75")]
+    rows += sorted((("fold75", r) for r in fold.values()),
+                   key=lambda o: (o[1]["parameters"]["Loading"]["Type"],
+                                  float(o[1]["parameters"]["Friction"]["Penalty"]),
+                                  -float(o[1]["parameters"]["Step control"]["Maximum step"])))
+    md = ["## The 75° folds against the sticking penalty and the load step", "",
+          "Types II and III at 75° re-attach after their first limit point and snap off "
+          "later. The runs below (`parameters/sweeps/fold75-accurate.json`) repeat them with "
+          "other sticking penalties (`Friction/Penalty`, 200 GPa/nm in the study) and with "
+          "load steps of at most 0.025–0.00625 nm (`Step control/Initial step` = `Maximum "
+          "step`), beside the study's run and its load-step check: where the first fold "
+          "comes, with how much contact, where the flow lands, and α\* at the snap-off.", "",
+          "| run | type | penalty (GPa/nm) | load steps | first fold: ū (nm), contact (nm), "
+          "F_res (nN) | contact after it (nm) | α\* (°) | mechanism of d | steps |",
+          "|---|---|---|---|---|---|---|---|---|"]
+    for origin, r in rows:
+        p = r["parameters"]
+        # The first instability of the pull (not the shaft's rotation, not a
+        # solver failure passed on the landed branch).
+        first = next((j for j in r.get("instabilities", [])
+                      if j["kind"] != "solver failure" and j["ubar_nm"] > 0), None)
+        steps = p["Step control"]
+        size = (f"≤ {float(steps['Maximum step']):g} nm"
+                if float(steps["Initial step"]) == float(steps["Maximum step"]) else "preset's")
+        fold_text = (f"{first['ubar_nm']:.4f}, {first['contact_length_nm']:.2f}, "
+                     f"{first['F_res_nN']:.2f}" if first else "–")
+        after = f"{first['after']['contact_length_nm']:.2f}" if first else "–"
+        md.append(f"| {r['name']} ({origin}) | {p['Loading']['Type']} | "
+                  f"{float(p['Friction']['Penalty']):g} | {size} | {fold_text} | {after} | "
+                  f"{fmt(alpha_star(r), 4)} | {mechanism_of(r)} | {r['n_steps']} |")
+    return md + [""]
 
 
 def check_section(runs, group, title, entry, intro, column, several):

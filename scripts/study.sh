@@ -14,6 +14,9 @@
 #   scripts/study.sh --preset accurate flow     the check of the damped flow (flow-accurate.json: the same
 #                                               entries with the continuation's pseudo steps half as long;
 #                                               not in the default list)
+#   scripts/study.sh --preset accurate fold75   the 75-degree folds again (fold75-accurate.json: Type III with
+#                                               sticking penalties of 100-1000 GPa/nm, Type II with 400 and
+#                                               1000 and with steps of 0.025-0.00625 nm; not in the default list)
 #   scripts/study.sh --check --preset fast      only check that every scene is valid input
 #                                               (needs build/spatula; runs nothing)
 set -euo pipefail

@@ -197,3 +197,32 @@ table_row = next(l for l in md.splitlines() if l.startswith("| 60 | "))
 assert table_row.split(" | ")[3].strip(" |") == f"{b:.3f}", table_row
 PY
 echo "OK     the check of the damped flow shows in its own section, and the table keeps the study's values"
+
+# The 75-degree fold runs (here a copy of III-60 with another penalty and its
+# alpha* moved by 0.1 degrees) are listed in a section of their own with the
+# penalty and load steps they ran with, and leave the table to the study.
+mkdir -p "$work/results/fold75"
+cp -r "$work/results/angles/III-60" "$work/results/fold75/III-75-penalty-400"
+/usr/bin/python3 - "$work/results/fold75/III-75-penalty-400/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+s["parameters"]["Friction"]["Penalty"] = "400"
+s["alpha_star_deg"] += 0.1
+json.dump(s, open(sys.argv[1], "w"))
+PY
+report " with the fold runs"
+/usr/bin/python3 - "$work" <<'PY' || fail "the fold runs in their section"
+import json, os, sys
+work = sys.argv[1]
+md = open(os.path.join(work, "doc", "results.md")).read()
+md = md[md.index("## α\\* of the three loading types"):]
+section = md[md.index("## The 75° folds against the sticking penalty and the load step"):]
+section = section[:section.index("\n## ")] if "\n## " in section else section
+b = json.load(open(os.path.join(work, "results", "angles", "III-60", "summary.json")))["alpha_star_deg"]
+row = next(l for l in section.splitlines() if l.startswith("| III-75-penalty-400 (fold75) |"))
+assert row.startswith("| III-75-penalty-400 (fold75) | III | 400 | preset's | "), row
+assert f"| {b + 0.1:.4f} |" in row, row
+table_row = next(l for l in md.splitlines() if l.startswith("| 60 | "))
+assert table_row.split(" | ")[3].strip(" |") == f"{b:.3f}", table_row
+PY
+echo "OK     the 75-degree fold runs show in their own section with their penalty, and the table keeps the study's values"
