@@ -7,6 +7,16 @@ top=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED $*"; exit 1; }
+# A copied run's summary.json changed by the Python statements $2 (on s),
+# so that it stands for another run.
+edit_summary() {
+  /usr/bin/python3 - "$1" "$2" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+exec(sys.argv[2])
+json.dump(s, open(sys.argv[1], "w"))
+PY
+}
 # The report on the results so far; $1 says with what, should it fail.
 report() {
   /usr/bin/python3 "$top/scripts/report.py" --results "$work/results" --out "$work/doc" \
@@ -90,12 +100,7 @@ echo "OK     the alpha* table equals the runs' summaries"
 # alpha* table, marked, and is compared with it in a section of its own.
 mkdir -p "$work/results/remnants"
 cp -r "$work/results/angles/III-90" "$work/results/remnants/III-90"
-/usr/bin/python3 - "$work/results/remnants/III-90/summary.json" <<'PY'
-import json, sys
-s = json.load(open(sys.argv[1]))
-s["alpha_star_deg"] += 0.5
-json.dump(s, open(sys.argv[1], "w"))
-PY
+edit_summary "$work/results/remnants/III-90/summary.json" 's["alpha_star_deg"] += 0.5'
 report " with a finer run"
 /usr/bin/python3 - "$work" <<'PY' || fail "the finer run in the table and its section"
 import json, os, sys
@@ -203,13 +208,8 @@ echo "OK     the check of the damped flow shows in its own section, and the tabl
 # penalty and load steps they ran with, and leave the table to the study.
 mkdir -p "$work/results/fold75"
 cp -r "$work/results/angles/III-60" "$work/results/fold75/III-75-penalty-400"
-/usr/bin/python3 - "$work/results/fold75/III-75-penalty-400/summary.json" <<'PY'
-import json, sys
-s = json.load(open(sys.argv[1]))
-s["parameters"]["Friction"]["Penalty"] = "400"
-s["alpha_star_deg"] += 0.1
-json.dump(s, open(sys.argv[1], "w"))
-PY
+edit_summary "$work/results/fold75/III-75-penalty-400/summary.json" \
+  's["parameters"]["Friction"]["Penalty"] = "400"; s["alpha_star_deg"] += 0.1'
 report " with the fold runs"
 /usr/bin/python3 - "$work" <<'PY' || fail "the fold runs in their section"
 import json, os, sys
