@@ -476,13 +476,11 @@ def fold75_section(runs):
     fold = runs.get("fold75", {})
     if not fold:
         return []
-    rows = [("study", r) for n, r in runs.get("angles", {}).items() if n in ("II-75", "III-75")]
-    rows += [("load-step check", r) for n, r in runs.get("steps", {}).items()
-             if n in ("II-75", "III-75")]
-    rows += sorted((("fold75", r) for r in fold.values()),
-                   key=lambda o: (o[1]["parameters"]["Loading"]["Type"],
-                                  float(o[1]["parameters"]["Friction"]["Penalty"]),
-                                  -float(o[1]["parameters"]["Step control"]["Maximum step"])))
+    rows = [(label, r) for sweep, label in (("angles", "study"), ("steps", "load-step check"))
+            for n, r in runs.get(sweep, {}).items() if n in ("II-75", "III-75")]
+    rows += [("fold75", r) for r in sorted(fold.values(), key=lambda r: (
+        parameter(r, "Loading", "Type"), float(parameter(r, "Friction", "Penalty")),
+        -float(parameter(r, "Step control", "Maximum step"))))]
     md = ["## The 75° folds against the sticking penalty and the load step", "",
           "Types II and III at 75° re-attach after their first limit point and snap off "
           "later. The runs below (`parameters/sweeps/fold75-accurate.json`) repeat them with "
@@ -494,19 +492,18 @@ def fold75_section(runs):
           "F_res (nN) | contact after it (nm) | α\* (°) | mechanism of d | steps |",
           "|---|---|---|---|---|---|---|---|---|"]
     for origin, r in rows:
-        p = r["parameters"]
         # The first instability of the pull (not the shaft's rotation, not a
         # solver failure passed on the landed branch).
         first = next((j for j in r.get("instabilities", [])
                       if j["kind"] != "solver failure" and j["ubar_nm"] > 0), None)
-        steps = p["Step control"]
-        size = (f"≤ {float(steps['Maximum step']):g} nm"
-                if float(steps["Initial step"]) == float(steps["Maximum step"]) else "preset's")
+        largest = float(parameter(r, "Step control", "Maximum step"))
+        size = (f"≤ {largest:g} nm"
+                if float(parameter(r, "Step control", "Initial step")) == largest else "preset's")
         fold_text = (f"{first['ubar_nm']:.4f}, {first['contact_length_nm']:.2f}, "
                      f"{first['F_res_nN']:.2f}" if first else "–")
         after = f"{first['after']['contact_length_nm']:.2f}" if first else "–"
-        md.append(f"| {r['name']} ({origin}) | {p['Loading']['Type']} | "
-                  f"{float(p['Friction']['Penalty']):g} | {size} | {fold_text} | {after} | "
+        md.append(f"| {r['name']} ({origin}) | {parameter(r, 'Loading', 'Type')} | "
+                  f"{float(parameter(r, 'Friction', 'Penalty')):g} | {size} | {fold_text} | {after} | "
                   f"{fmt(alpha_star(r), 4)} | {mechanism_of(r)} | {r['n_steps']} |")
     return md + [""]
 
