@@ -248,6 +248,12 @@ namespace spatula
                 << " deg (change against the previous final step " << ev.alpha_star_change
                 << " deg; eigenvalue ratio at d " << ev.eigenvalue_ratio_at_d << ")\n"
                 << std::setprecision(6);
+    if (ev.fold)
+      std::cout << "  the fold ahead of d, from d and the two states before it: ubar "
+                << std::setprecision(10) << ev.fold->ubar << " nm, alpha " << std::setprecision(8)
+                << ev.fold->alpha << " deg (alpha* " << std::showpos << ev.fold->alpha - ev.alpha_star
+                << std::noshowpos << " deg as the bracket closes)\n"
+                << std::setprecision(6);
     const auto n_limit = std::count_if(s.jumps.begin(), s.jumps.end(), [](const Jump &j) {
       return j.kind != Jump::Kind::solver_failure;
     });
@@ -286,6 +292,11 @@ namespace spatula
       << ",\n";
     j << "  \"eigenvalue_ratio_at_d\": "
       << (ev.d ? number(ev.eigenvalue_ratio_at_d) : "null") << ",\n";
+    j << "  \"fold\": "
+      << (ev.fold ? "{\"ubar_nm\": " + number(ev.fold->ubar) +
+                      ", \"alpha_deg\": " + number(ev.fold->alpha) + "}" :
+                    std::string("null"))
+      << ",\n";
     j << "  \"points\": {";
     const std::pair<const char *, const std::optional<StepRecord> *> points[] = {
       {"b", &ev.b}, {"c", &ev.c}, {"d", &ev.d}, {"e", &ev.e}};

@@ -387,6 +387,8 @@ namespace spatula
 
     const ConvergedState<dim> before         = state;
     const StepRecord          at_instability = records.back();
+    const std::optional<Fold> fold =
+      jump.limit_point() ? extrapolate_fold(records, prm.step_control.minimum_step) : std::nullopt;
     // Where the strip lands is where the damped flow takes it, also when
     // Newton converged across the instability: it may have converged onto
     // another branch. Continuation runs at a load a jump step past the
@@ -455,7 +457,7 @@ namespace spatula
     if (jump.ends_contact)
       {
         summary.events.snapped_off(at_instability, records.back(), jump.eigenvalue_ratio,
-                                   stepper.alpha_star_change(ds, at_instability.alpha),
+                                   stepper.alpha_star_change(ds, at_instability.alpha), fold,
                                    summary.jumps.size() - 1);
         return false;
       }

@@ -103,6 +103,26 @@ namespace spatula
     }
   };
 
+  /// Where a limit point lies, extrapolated from the equilibria before it.
+  struct Fold
+  {
+    double ubar = 0., alpha = 0.;
+  };
+
+  /**
+   * The fold that the last three converged states before a limit point lead
+   * to, or none. Near a regular fold the branch is ubar = ubar_c - a (alpha -
+   * alpha_c)^2, so alpha(d) lags alpha_c by sqrt((ubar_c - ubar_d) / a): with
+   * d bracketed to `bracket` nm the lag is of the order of sqrt(bracket / a),
+   * and on a sharp fold (small a) it is hundredths of a degree. The parabola
+   * through the three states gives alpha_c, the limit of alpha* as the
+   * bracket closes. None if the states are not one smooth stretch of the
+   * pull (a jump, a mesh change, a shaft rotation between them), or if the
+   * parabola's vertex is not a maximum of ubar ahead of d within twice the
+   * bracket: then they do not look like a fold.
+   */
+  std::optional<Fold> extrapolate_fold(const std::vector<StepRecord> &records, double bracket);
+
   /// The peeling events b, c, d, e of model.md §6 and alpha* = alpha(d).
   struct PeelingEvents
   {
@@ -115,6 +135,8 @@ namespace spatula
     double alpha_star        = 0.;
     double alpha_star_change = 0.;
     double eigenvalue_ratio_at_d = 0.;
+    /// The limit point after d, where it is one (extrapolate_fold()).
+    std::optional<Fold> fold;
     /// The instability after d (index into RunSummary::jumps).
     unsigned int snap_off = 0;
 
@@ -127,9 +149,11 @@ namespace spatula
                      const StepRecord  &landed,
                      const double       eigenvalue_ratio,
                      const double       change_against_coarser_step,
+                     const std::optional<Fold> &fold_ahead,
                      const unsigned int instability)
     {
       d                     = last_attached;
+      fold                  = fold_ahead;
       alpha_star            = last_attached.alpha;
       eigenvalue_ratio_at_d = eigenvalue_ratio;
       alpha_star_change     = change_against_coarser_step;
