@@ -159,6 +159,11 @@ def main():
                "length and Π_a/Π_a0 at d, the force after it as a fraction of the force "
                "at d, the instabilities passed before it that kept a load-bearing contact "
                "(re-attaching or shortening it), and whether the pad slides as a whole at d. "
+               "Where the instability is a limit point, the column after α\\* gives α at the "
+               "fold, extrapolated from d and the two states before it (doc/model.md, "
+               "\"Events\"): the value α\\* tends to as the bracket of d closes; d lies "
+               "within `Step control/Minimum step` of the fold, and on a sharp fold α moves "
+               "by hundredths of a degree in that interval. "
                "`peeled_off`: stable to the last pad point, no α\\*; the largest α after c "
                "is given instead.", "",
                mechanism_header("type")]
@@ -345,6 +350,7 @@ def main():
     md += steps_section(runs)
     md += flow_section(runs)
     md += fold75_section(runs)
+    md += quadrature_section(runs)
 
     shaft = runs.get("shaft", {})
     if shaft:
@@ -404,17 +410,22 @@ def remnants_section(runs):
           "that point lets go, and this snap is not converged on the study's mesh. The "
           "entries below ran again with `Mesh/Refinement levels = 3` "
           "(`parameters/sweeps/remnants-accurate.json`); the last column is the largest "
-          "α of the load-carrying peel (at least 1 nm of contact).", "",
-          "| entry | α\\* (study) | α\\* (third level) | difference | mechanism (third level) "
-          "| contact at d (nm) | largest α while held (study, third level) |",
-          "|---|---|---|---|---|---|---|"]
+          "α of the load-carrying peel (at least 1 nm of contact). That point's snap is a "
+          "sharp fold: within the bracket of d (1e-4 nm) α still rises by up to 0.06°, so "
+          "α at the fold, extrapolated from d and the two states before it, is given "
+          "beside α\\*.", "",
+          "| entry | α\\* (study) | α\\* (third level) | difference | α at the fold (study, "
+          "third level) | mechanism (third level) | contact at d (nm) "
+          "| largest α while held (study, third level) |",
+          "|---|---|---|---|---|---|---|---|"]
     for name, r in sorted(third.items()):
         if name.startswith("check-") or name not in study:
             continue
         base, a, b = study[name], alpha_star(study[name]), alpha_star(r)
         ev = r.get("alpha_star_evidence") or {}
         diff = f"{b - a:+.3f}" if a is not None and b is not None else "–"
-        md.append(f"| {name} | {fmt(a, 3)} | {fmt(b, 3)} | {diff} | {mechanism_of(r)} | "
+        md.append(f"| {name} | {fmt(a, 3)} | {fmt(b, 3)} | {diff} | "
+                  f"{fmt(alpha_at_fold(base), 3)}, {fmt(alpha_at_fold(r), 3)} | {mechanism_of(r)} | "
                   f"{fmt(ev.get('contact_length_at_d_nm'), 2)} | "
                   f"{fmt(alpha_max_held(base), 3)}, {fmt(alpha_max_held(r), 3)} |")
     checks = [(n[len("check-"):], r) for n, r in sorted(third.items()) if n.startswith("check-")]
@@ -427,9 +438,13 @@ def remnants_section(runs):
                 md.append(f"- {name}: {fmt(alpha_star(r), 4)}° ({r['status']}); the third "
                           f"level: {t['status'] if t else 'not run'}.")
                 continue
+            folds = [alpha_at_fold(x) for x in (r, t)]
+            at_folds = (f"; α at the fold {folds[0]:.4f}° against {folds[1]:.4f}° "
+                        f"(difference {folds[0] - folds[1]:+.4f}°)"
+                        if None not in folds else "")
             md.append(f"- {name}: {alpha_star(r):.4f}° against {alpha_star(t):.4f}° "
-                      f"(difference {alpha_star(r) - alpha_star(t):+.4f}°; the largest α "
-                      f"while held {fmt(alpha_max_held(r), 4)}° against "
+                      f"(difference {alpha_star(r) - alpha_star(t):+.4f}°{at_folds}; the "
+                      f"largest α while held {fmt(alpha_max_held(r), 4)}° against "
                       f"{fmt(alpha_max_held(t), 4)}°).")
     return md + [""]
 
@@ -508,6 +523,44 @@ def fold75_section(runs):
     return md + [""]
 
 
+def quadrature_section(runs):
+    """The snap of the last pad point (Type II at 90 degrees, Type III at 85)
+    with a third level of refinement against the pad quadrature and the
+    bracket of d (`quadrature-accurate.json`), beside the remnants sweep's
+    runs of the same entries: alpha* and alpha at the fold."""
+    runs_q = runs.get("quadrature", {})
+    if not runs_q:
+        return []
+    rows = [r for n, r in runs.get("remnants", {}).items() if n in ("II-90", "III-85")]
+    rows += list(runs_q.values())
+    rows.sort(key=lambda r: (parameter(r, "Loading", "Type"),
+                             int(parameter(r, "Mesh", "Pad quadrature points")),
+                             -float(parameter(r, "Step control", "Minimum step"))))
+    md = ["## The last pad point's snap against the pad quadrature and the bracket", "",
+          "Type II at 90° and Type III at 85° with the third level of refinement at the front, "
+          "with 6 (the remnants sweep), 10, 14 and 20 Gauss points per pad face "
+          "(`Mesh/Pad quadrature points`) and with d bracketed to 1e-4 nm (`Step control/"
+          "Minimum step`, the preset's) or 1e-6 nm (`parameters/sweeps/"
+          "quadrature-accurate.json`). α at the fold is the vertex of the parabola ū(α) "
+          "through d and the two states before it (doc/model.md, \"Events\"); – where the "
+          "three do not fit a fold within twice the bracket.", "",
+          "| type | pad points | bracket (nm) | ū at d (nm) | α\\* (°) | ū at the fold (nm) "
+          "| α at the fold (°) | contact at d (nm) | F_res at d (nN) | steps |",
+          "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        d = r["points"].get("d") or {}
+        fold = r.get("fold") or {}
+        ev = r.get("alpha_star_evidence") or {}
+        md.append(f"| {parameter(r, 'Loading', 'Type')} | "
+                  f"{parameter(r, 'Mesh', 'Pad quadrature points')} | "
+                  f"{float(parameter(r, 'Step control', 'Minimum step')):g} | "
+                  f"{fmt(d.get('ubar_nm'), 6)} | {fmt(alpha_star(r), 4)} | "
+                  f"{fmt(fold.get('ubar_nm'), 6)} | {fmt(fold.get('alpha_deg'), 4)} | "
+                  f"{fmt(ev.get('contact_length_at_d_nm'), 3)} | "
+                  f"{fmt(ev.get('F_res_at_d_nN'), 2)} | {r['n_steps']} |")
+    return md + [""]
+
+
 def check_section(runs, group, title, entry, intro, column, several):
     """Entries of the study run again with one entry of the discretisation
     changed (the sweep `group`, whose runs set `entry`), against the study:
@@ -560,10 +613,10 @@ def mechanism_of(run):
 
 def mechanism_header(first):
     """The header of the mechanism table, whose rows mechanism_row writes."""
-    return (f"| {first} | angle (°) | α\\* (°) | mechanism | F_res at d (nN) "
-            "| contact at d (nm) | Π_a/Π_a0 at d | F after / F at d | earlier jumps "
-            "| pad slides | largest α from c to d with ≥ 1 nm of contact (°) |\n"
-            "|---|---|---|---|---|---|---|---|---|---|---|")
+    return (f"| {first} | angle (°) | α\\* (°) | α at the fold (°) | mechanism "
+            "| F_res at d (nN) | contact at d (nm) | Π_a/Π_a0 at d | F after / F at d "
+            "| earlier jumps | pad slides | largest α from c to d with ≥ 1 nm of contact (°) |\n"
+            "|---|---|---|---|---|---|---|---|---|---|---|---|")
 
 
 def mechanism_row(kind, angle, run):
@@ -571,16 +624,24 @@ def mechanism_row(kind, angle, run):
     ev = run.get("alpha_star_evidence")
     jumps = run.get("instabilities", [])
     if not ev or run["status"] != "detached":
-        return (f"| {kind} | {angle:g} | – | {run['status']} | | | | | "
+        return (f"| {kind} | {angle:g} | – | – | {run['status']} | | | | | "
                 f"{sum(1 for j in jumps if j['kind'] != 'solver failure')} | | "
                 f"{fmt(alpha_max_held(run), 3)} |")
     snap = [j for j in jumps if j["ends_contact"]]
     after = snap[-1]["after"]["F_res_nN"] / ev["F_res_at_d_nN"] if snap else float("nan")
     earlier = sum(1 for j in jumps if not j["ends_contact"] and j["kind"] != "solver failure")
-    return (f"| {kind} | {angle:g} | {run['alpha_star_deg']:.3f} | {ev['mechanism']} | "
+    return (f"| {kind} | {angle:g} | {run['alpha_star_deg']:.3f} | "
+            f"{fmt(alpha_at_fold(run), 3)} | {ev['mechanism']} | "
             f"{ev['F_res_at_d_nN']:.1f} | {ev['contact_length_at_d_nm']:.2f} | "
             f"{ev['Pi_a_ratio_at_d']:.3f} | {after:.2f} | {earlier} | "
             f"{'yes' if ev['pad_slides_at_d'] else 'no'} | {fmt(alpha_max_held(run), 3)} |")
+
+
+def alpha_at_fold(run):
+    """alpha at the limit point after d, extrapolated by the program (None
+    where the instability is no limit point or the states do not fit one)."""
+    fold = run.get("fold")
+    return fold["alpha_deg"] if fold else None
 
 
 def alpha_max_held(run):

@@ -17,6 +17,9 @@
 #   scripts/study.sh --preset accurate fold75   the 75-degree folds again (fold75-accurate.json: Type III with
 #                                               sticking penalties of 100-1000 GPa/nm, Type II with 400 and
 #                                               1000 and with steps of 0.025-0.00625 nm; not in the default list)
+#   scripts/study.sh --preset accurate quadrature  the last pad point's snap (Type II at 90, Type III at 85
+#                                               deg, third level) with 10-20 pad points and d bracketed to
+#                                               1e-6 nm (quadrature-accurate.json; not in the default list)
 #   scripts/study.sh --check --preset fast      only check that every scene is valid input
 #                                               (needs build/spatula; runs nothing)
 set -euo pipefail

@@ -19,7 +19,7 @@ namespace spatula
   namespace
   {
     // Changes whenever the layout of a checkpoint does.
-    const std::string magic = "spatula checkpoint 6\n";
+    const std::string magic = "spatula checkpoint 7\n";
 
     std::map<std::string, std::string> entries(const std::string &json)
     {

@@ -70,7 +70,7 @@ set_tests_properties(tests/direct_solvers.release PROPERTIES COST 181)
 set_tests_properties(tests/adaptive_refinement.release PROPERTIES COST 86)
 set_tests_properties(spatula/resume PROPERTIES COST 78)
 set_tests_properties(spatula/fuzz PROPERTIES COST 77)
-set_tests_properties(tests/snap_off.release PROPERTIES COST 97)
+set_tests_properties(tests/snap_off.release PROPERTIES COST 130)
 set_tests_properties(tests/continuation.release PROPERTIES COST 71)
 set_tests_properties(tests/hard_geometry.release PROPERTIES COST 81)
 

@@ -41,28 +41,35 @@ namespace
                    fold ? testing::values(fold->alpha, fold->ubar) : "none");
     const auto falling = on_parabola({25.10, 25.05, 25.02});
     const auto down    = extrapolate_fold(falling, 1e-4);
-    testing::check(down && std::abs(down->alpha - 25.) < 1e-9,
+    testing::check(down && std::abs(down->alpha - 25.) < 1e-9 && std::abs(down->ubar - 100.) < 1e-9,
                    "also where alpha falls towards the fold",
                    down ? testing::values(down->alpha) : "none");
-    auto jumped = rising, remeshed = rising, rotated = rising;
-    jumped[1].jump     = true;
-    remeshed[2].n_dofs = 1;
+    auto jumped = rising, remeshed = rising, refined = rising, rotated = rising;
+    jumped[1].jump      = true;
+    remeshed[2].n_dofs  = 1;
+    refined[1].W_mesh   = 1e-3;
     rotated[0].theta_sh = 1.;
     // The vertex 4e-4 nm ahead is beyond twice a bracket of 1e-4 nm. Past
-    // the vertex ubar falls; mirrored, ubar rises away from a minimum.
+    // the vertex ubar falls; with d just past it ubar still rises, but the
+    // vertex lies behind d; mirrored, ubar rises away from a minimum.
     const auto far    = on_parabola({24.85, 24.87, 24.88});
     const auto past   = on_parabola({24.98, 24.995, 25.01});
+    const auto behind = on_parabola({24.90, 24.95, 25.03});
     auto       valley = on_parabola({25.02, 25.05, 25.10});
     for (auto &r : valley)
       r.ubar = 200. - r.ubar;
-    bool declined = true;
     using States = std::vector<spatula::StepRecord>;
-    for (const States *r : std::initializer_list<const States *>{&jumped, &remeshed, &rotated, &far,
-                                                                  &past, &valley})
-      declined = declined && !extrapolate_fold(*r, 1e-4);
-    testing::check(declined && extrapolate_fold(far, 1e-3),
+    std::string                            accepted;
+    const std::pair<const char *, const States *> cases[] = {
+      {"jump", &jumped}, {"dofs", &remeshed}, {"W_mesh", &refined}, {"rotation", &rotated},
+      {"far", &far},     {"past", &past},     {"behind", &behind},  {"valley", &valley}};
+    for (const auto &[name, r] : cases)
+      if (extrapolate_fold(*r, 1e-4))
+        accepted += std::string(" ") + name;
+    testing::check(accepted.empty() && extrapolate_fold(far, 1e-3),
                    "no fold across a jump, a mesh change or a rotation, beyond the bracket, "
-                   "where ubar falls or rises away from a minimum");
+                   "where ubar falls, behind d or where ubar rises away from a minimum",
+                   "accepted:" + accepted);
   }
 } // namespace
 

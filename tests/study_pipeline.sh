@@ -226,3 +226,31 @@ table_row = next(l for l in md.splitlines() if l.startswith("| 60 | "))
 assert table_row.split(" | ")[3].strip(" |") == f"{b:.3f}", table_row
 PY
 echo "OK     the 75-degree fold runs show in their own section with their penalty, and the table keeps the study's values"
+
+# The fold ahead of d: the mechanism table gives a run's alpha at the fold
+# beside its alpha* (here III-60's, set to alpha* + 0.05 degrees), and the
+# pad-quadrature runs (a copy of it with 14 pad points and a bracket of
+# 1e-6 nm) are listed in a section of their own with both.
+edit_summary "$work/results/angles/III-60/summary.json" \
+  's["fold"] = {"ubar_nm": s["points"]["d"]["ubar_nm"] + 5e-5, "alpha_deg": s["alpha_star_deg"] + 0.05}'
+mkdir -p "$work/results/quadrature"
+cp -r "$work/results/angles/III-60" "$work/results/quadrature/III-85-q14-bracket-1e-6"
+edit_summary "$work/results/quadrature/III-85-q14-bracket-1e-6/summary.json" \
+  's["parameters"]["Mesh"]["Pad quadrature points"] = "14"; s["parameters"]["Step control"]["Minimum step"] = "1e-06"'
+report " with the fold and the quadrature runs"
+/usr/bin/python3 - "$work" <<'PY' || fail "the fold in the mechanism table and the quadrature section"
+import json, os, sys
+work = sys.argv[1]
+md = open(os.path.join(work, "doc", "results.md")).read()
+s = json.load(open(os.path.join(work, "results", "angles", "III-60", "summary.json")))
+a, fold = s["alpha_star_deg"], s["fold"]["alpha_deg"]
+mechanism = md[md.index("## How each α\\* came about"):]
+row = next(l for l in mechanism.splitlines() if l.startswith("| III | 60 | "))
+assert row.startswith(f"| III | 60 | {a:.3f} | {fold:.3f} | "), row
+section = md[md.index("## The last pad point's snap against the pad quadrature and the bracket"):]
+section = section[:section.index("\n## ")] if "\n## " in section else section
+row = next(l for l in section.splitlines() if l.startswith("| III | 14 | "))
+assert row.startswith(f"| III | 14 | 1e-06 | {s['points']['d']['ubar_nm']:.6f} | {a:.4f} | "
+                      f"{s['fold']['ubar_nm']:.6f} | {fold:.4f} | "), row
+PY
+echo "OK     the mechanism table gives alpha at the fold beside alpha*, and the quadrature runs show in their own section"
