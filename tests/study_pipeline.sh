@@ -17,6 +17,13 @@ exec(sys.argv[2])
 json.dump(s, open(sys.argv[1], "w"))
 PY
 }
+# A copy of the run $1 (below results/angles) as $2 (below results), its
+# summary changed by $3 as edit_summary does.
+copy_run() {
+  mkdir -p "$(dirname "$work/results/$2")"
+  cp -r "$work/results/angles/$1" "$work/results/$2"
+  edit_summary "$work/results/$2/summary.json" "$3"
+}
 # The report on the results so far; $1 says with what, should it fail.
 report() {
   /usr/bin/python3 "$top/scripts/report.py" --results "$work/results" --out "$work/doc" \
@@ -98,9 +105,7 @@ echo "OK     the alpha* table equals the runs' summaries"
 # A finer run of an entry (here a copy of III-90 with its alpha* moved by
 # 0.5 degrees, standing for a third level of refinement) replaces it in the
 # alpha* table, marked, and is compared with it in a section of its own.
-mkdir -p "$work/results/remnants"
-cp -r "$work/results/angles/III-90" "$work/results/remnants/III-90"
-edit_summary "$work/results/remnants/III-90/summary.json" 's["alpha_star_deg"] += 0.5'
+copy_run III-90 remnants/III-90 's["alpha_star_deg"] += 0.5'
 report " with a finer run"
 /usr/bin/python3 - "$work" <<'PY' || fail "the finer run in the table and its section"
 import json, os, sys
@@ -206,9 +211,7 @@ echo "OK     the check of the damped flow shows in its own section, and the tabl
 # The 75-degree fold runs (here a copy of III-60 with another penalty and its
 # alpha* moved by 0.1 degrees) are listed in a section of their own with the
 # penalty and load steps they ran with, and leave the table to the study.
-mkdir -p "$work/results/fold75"
-cp -r "$work/results/angles/III-60" "$work/results/fold75/III-75-penalty-400"
-edit_summary "$work/results/fold75/III-75-penalty-400/summary.json" \
+copy_run III-60 fold75/III-75-penalty-400 \
   's["parameters"]["Friction"]["Penalty"] = "400"; s["alpha_star_deg"] += 0.1'
 report " with the fold runs"
 /usr/bin/python3 - "$work" <<'PY' || fail "the fold runs in their section"
@@ -233,9 +236,7 @@ echo "OK     the 75-degree fold runs show in their own section with their penalt
 # 1e-6 nm) are listed in a section of their own with both.
 edit_summary "$work/results/angles/III-60/summary.json" \
   's["fold"] = {"ubar_nm": s["points"]["d"]["ubar_nm"] + 5e-5, "alpha_deg": s["alpha_star_deg"] + 0.05}'
-mkdir -p "$work/results/quadrature"
-cp -r "$work/results/angles/III-60" "$work/results/quadrature/III-85-q14-bracket-1e-6"
-edit_summary "$work/results/quadrature/III-85-q14-bracket-1e-6/summary.json" \
+copy_run III-60 quadrature/III-85-q14-bracket-1e-6 \
   's["parameters"]["Mesh"]["Pad quadrature points"] = "14"; s["parameters"]["Step control"]["Minimum step"] = "1e-06"'
 report " with the fold and the quadrature runs"
 /usr/bin/python3 - "$work" <<'PY' || fail "the fold in the mechanism table and the quadrature section"
