@@ -411,9 +411,9 @@ def remnants_section(runs):
           "entries below ran again with `Mesh/Refinement levels = 3` "
           "(`parameters/sweeps/remnants-accurate.json`); the last column is the largest "
           "α of the load-carrying peel (at least 1 nm of contact). That point's snap is a "
-          "sharp fold: within the bracket of d (1e-4 nm) α still rises by up to 0.06°, so "
-          "α at the fold, extrapolated from d and the two states before it, is given "
-          "beside α\\*.", "",
+          "sharp fold: within the bracket of d (1e-4 nm) α still rises by hundredths of a "
+          "degree, up to a tenth at the thicker pads, so α at the fold, extrapolated from d "
+          "and the two states before it, is given beside α\\*.", "",
           "| entry | α\\* (study) | α\\* (third level) | difference | α at the fold (study, "
           "third level) | mechanism (third level) | contact at d (nm) "
           "| largest α while held (study, third level) |",
