@@ -161,9 +161,9 @@ def main():
                "(re-attaching or shortening it), and whether the pad slides as a whole at d. "
                "Where the instability is a limit point, the column after α\\* gives α at the "
                "fold, extrapolated from d and the two states before it (doc/model.md, "
-               "\"Events\"): the value α\\* tends to as the bracket of d closes; d lies "
-               "within `Step control/Minimum step` of the fold, and on a sharp fold α moves "
-               "by hundredths of a degree in that interval. "
+               "\"Events\"): the value α\\* tends to as the bracket of d (`Step control/Minimum "
+               "step`) closes; on a sharp fold α moves by hundredths of a degree in that "
+               "bracket. "
                "`peeled_off`: stable to the last pad point, no α\\*; the largest α after c "
                "is given instead.", "",
                mechanism_header("type")]
