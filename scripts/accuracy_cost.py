@@ -12,10 +12,12 @@ writes doc/accuracy-cost.md and doc/results/accuracy-cost.png: the errors
 against the finest case of each scene (the reference; the table shows how
 its neighbours approach it), the wall time, and the Pareto front (the cases
 no other case beats in both error and time). Not part of ctest. The whole
-grid (50 runs) took 19 min with -j 2 on the 2-core machine.
+grid (56 runs) took about 26 min with -j 2 on the 2-core machine (the six
+runs of the references with 14 and 20 pad points 7 min of it).
 """
 import argparse
 import json
+import math
 import os
 import subprocess
 import sys
@@ -29,7 +31,7 @@ SCENES = {
 
 
 def case(p, cells, q, levels=0, band=None, max_step=None, theta=None, interval=None, easy=None,
-         flow=None):
+         flow=None, bracket=None):
     name = f"p{p}-{cells[0]}x{cells[1]}-q{q}"
     s = {"Mesh/Polynomial degree": p, "Mesh/Cells along length": cells[0],
          "Mesh/Cells through height": cells[1], "Mesh/Pad quadrature points": q}
@@ -54,6 +56,9 @@ def case(p, cells, q, levels=0, band=None, max_step=None, theta=None, interval=N
     if flow is not None:
         name += f"-f{flow}"
         s["Continuation/Pseudo step length"] = 1 / flow
+    if bracket is not None:
+        name += f"-d{-round(math.log10(bracket))}"
+        s["Step control/Minimum step"] = bracket
     return name, s
 
 
@@ -81,6 +86,14 @@ def cases(scene):
     c += [case(2, (60, 3), 6, levels=2, flow=64)]
     # What the bulk error estimate adds to the accurate preset.
     c += [case(2, (60, 3), 6, levels=2, theta=t) for t in (1, 0.1)]
+    # The reference: where the peel ends at the last pad point (Type III at
+    # 85 degrees) its snap needs more pad points than 6 and d bracketed more
+    # finely than 1e-4 nm (doc/results.md, "The last pad point's snap against
+    # the pad quadrature and the bracket"); checked by other cells at the
+    # front and by more pad points.
+    c += [case(2, (60, 3), 14, levels=3, bracket=1e-6),
+          case(2, (120, 6), 14, levels=2, bracket=1e-6),
+          case(2, (60, 3), 20, levels=3, bracket=1e-6)]
     return c
 
 
@@ -103,13 +116,14 @@ def run(jobs, only, spatula):
                          str(jobs), "--spatula", spatula] + sweeps)
 
 
-# Candidates for the converged reference of a scene, finest first; the first
-# that has run to detachment is used.
-REFERENCES = ["p2-60x3-q6-a3", "p2-120x6-q6-a2", "p3-120x6-q8", "p2-240x12-q6"]
-# Runs that resolve the front as finely as the reference, in another way
-# (coarse mesh, degree): how far they are from it is how well it has
-# converged, and errors below that are not resolved.
-CHECKS = ["p2-120x6-q6-a2", "p3-60x3-q8-a2"]
+# Candidates for the converged reference of a scene, finest first, each with
+# the runs that resolve the front as finely in another way (coarse mesh,
+# degree, pad points): how far they are from it is how well it has converged,
+# and errors below that are not resolved. The first that has run to
+# detachment is used.
+REFERENCES = {"p2-60x3-q14-a3-d6": ["p2-120x6-q14-a2-d6", "p2-60x3-q20-a3-d6"],
+              "p2-60x3-q6-a3": ["p2-120x6-q6-a2", "p3-60x3-q8-a2"],
+              "p2-120x6-q6-a2": [], "p3-120x6-q8": [], "p2-240x12-q6": []}
 
 
 def load(scene, failed=None):
@@ -180,6 +194,8 @@ def describe(name):
             text += f", steps grow after up to {p[1:]} iterations"
         elif p[0] == "f":
             text += f", pseudo steps of 1/{p[1:]} cell length"
+        elif p[0] == "d":
+            text += f", d bracketed to 1e-{p[1:]} nm"
     return text
 
 
@@ -234,7 +250,7 @@ def report(doc, figure):
             r["e_alpha"] = abs(r["alpha"] - ref["alpha"])
             r["e_F"] = abs(r["F"] - ref["F"]) / ref["F"]
             r["e_d"] = abs(r["ubar_d"] - ref["ubar_d"])
-        checks = [runs[n] for n in CHECKS if n in runs and runs[n] is not ref]
+        checks = [runs[n] for n in REFERENCES[ref["name"]] if n in runs]
         floor = max((r["e_alpha"] for r in checks), default=0.)
         front = pareto(rows, floor)
         summary[scene] = (runs, ref, rows, front, floor)
@@ -259,8 +275,9 @@ def report(doc, figure):
         lines += ["", "Convergence of the reference: the runs that resolve the front as "
                   "finely in another way are " +
                   "; ".join(f"{describe(r['name'])} at {r['e_alpha']:.4f}°" for r in checks) +
-                  f" from it, so errors below {floor:.4f}° are not resolved (the Pareto front "
-                  "counts them as equal).", ""]
+                  (f" from it, so errors below {floor:.4f}° are not resolved (the Pareto front "
+                   "counts them as equal)." if floor >= 5e-5 else
+                   " from it: the reference is resolved to 1e-4°."), ""]
         # Adaptive against uniform at equal accuracy.
         uniform = [r for r in rows if not r["adaptive"]]
         for r in sorted((r for r in rows if r["adaptive"]), key=lambda r: r["time"]):
@@ -387,8 +404,8 @@ def hp(runs):
             f"degree 3 everywhere instead of 2 takes the α\* error from "
             f"{p2['e_alpha']:.4f}° to {p3['e_alpha']:.4f}° for {p3['time'] / p2['time']:.1f} "
             f"× the time ({p3['time']:.0f} s against {p2['time']:.0f} s, {p3['dofs']} "
-            f"against {p2['dofs']} dofs); a third level at degree 2 instead reaches the "
-            f"reference in {p2_3['time']:.0f} s. Degree 3 only in the pad layer (one of "
+            f"against {p2['dofs']} dofs); a third level at degree 2 instead gives "
+            f"{p2_3['e_alpha']:.4f}° in {p2_3['time']:.0f} s. Degree 3 only in the pad layer (one of "
             "the three cell rows, and the refined cells at the front) would keep most of "
             "that gain for roughly half the extra dofs (an estimate, not a run), which "
             "could put it on the Pareto front only below about 0.002°: ten times finer "

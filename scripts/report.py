@@ -130,7 +130,8 @@ def main():
                 for k in ("I", "II", "III")) + " |")
         md.append("")
         if any(r["name"] in third for t in types.values() for r in t.values()):
-            md += ["† With a third level of refinement at the front (the section on the "
+            md += ["† With a third level of refinement at the front, "
+                   f"{settings_of(third.values())} (the section on the "
                    "snap of the last pad point below), as in the spread and the figure below; "
                    "every other table of this page is from the runs of the note above.", ""]
         lines = []
@@ -395,6 +396,15 @@ def main():
     print(f"report: wrote {os.path.join(args.out, 'results.md')} and figures in {figures}")
 
 
+def settings_of(runs):
+    """The pad quadrature and the bracket of d that a set of runs shares, in
+    words (or each run's, where they differ)."""
+    pairs = sorted({(int(parameter(r, "Mesh", "Pad quadrature points")),
+                     float(parameter(r, "Step control", "Minimum step"))) for r in runs})
+    return " or ".join(f"{q} pad points per face and d bracketed to {m:g} nm".replace("e-0", "e-")
+                       for q, m in pairs)
+
+
 def remnants_section(runs):
     """The entries that peel down to the last pad point, again with a third
     level of refinement at the front, against the runs of the study, and the
@@ -408,12 +418,13 @@ def remnants_section(runs):
     md = ["## The snap of the last pad point, with a third level of refinement", "",
           "Where a peel is stable down to the last pad point, α\\* is the angle at which "
           "that point lets go, and this snap is not converged on the study's mesh. The "
-          "entries below ran again with `Mesh/Refinement levels = 3` "
-          "(`parameters/sweeps/remnants-accurate.json`); the last column is the largest "
-          "α of the load-carrying peel (at least 1 nm of contact). That point's snap is a "
-          "sharp fold: within the bracket of d (1e-4 nm) α still rises by hundredths of a "
-          "degree, up to a tenth at the thicker pads, so α at the fold, extrapolated from d "
-          "and the two states before it, is given beside α\\*.", "",
+          "entries below ran again with `Mesh/Refinement levels = 3`, "
+          f"{settings_of(third.values())} (`parameters/sweeps/remnants-accurate.json`); "
+          "the last column is the largest α of the load-carrying peel (at least 1 nm of "
+          "contact). That point's snap is a sharp fold: within a bracket of d of 1e-4 nm "
+          "(the study's) α still rises by hundredths of a degree, up to a tenth at the "
+          "thicker pads, so α at the fold, extrapolated from d and the two states before "
+          "it, is given beside α\\*.", "",
           "| entry | α\\* (study) | α\\* (third level) | difference | α at the fold (study, "
           "third level) | mechanism (third level) | contact at d (nm) "
           "| largest α while held (study, third level) |",
@@ -531,17 +542,19 @@ def quadrature_section(runs):
     runs_q = runs.get("quadrature", {})
     if not runs_q:
         return []
-    rows = [r for n, r in runs.get("remnants", {}).items() if n in ("II-90", "III-85")]
-    rows += list(runs_q.values())
+    remnants = [r for n, r in runs.get("remnants", {}).items() if n in ("II-90", "III-85")]
+    rows = remnants + list(runs_q.values())
     rows.sort(key=lambda r: (parameter(r, "Loading", "Type"),
                              int(parameter(r, "Mesh", "Pad quadrature points")),
                              -float(parameter(r, "Step control", "Minimum step"))))
     md = ["## The last pad point's snap against the pad quadrature and the bracket", "",
           "Type II at 90° and Type III at 85° with the third level of refinement at the front, "
-          "with 6 (the remnants sweep), 10, 14 and 20 Gauss points per pad face "
-          "(`Mesh/Pad quadrature points`) and with d bracketed to 1e-4 nm (`Step control/"
-          "Minimum step`, the preset's) or 1e-6 nm (`parameters/sweeps/"
-          "quadrature-accurate.json`). α at the fold is the vertex of the parabola ū(α) "
+          "with 6, 10, 14 and 20 Gauss points per pad face (`Mesh/Pad quadrature points`) "
+          "and with d bracketed to 1e-4 nm (`Step control/Minimum step`, the preset's) or "
+          "1e-6 nm (`parameters/sweeps/quadrature-accurate.json`" +
+          (f", and the remnants sweep's runs of these entries: {settings_of(remnants)}"
+           if remnants else "") + "). "
+          "α at the fold is the vertex of the parabola ū(α) "
           "through d and the two states before it (doc/model.md, \"Events\"); – where the "
           "three do not fit a fold within twice the bracket.", "",
           "| type | pad points | bracket (nm) | ū at d (nm) | α\\* (°) | ū at the fold (nm) "

@@ -18,8 +18,13 @@
 #                                               sticking penalties of 100-1000 GPa/nm, Type II with 400 and
 #                                               1000 and with steps of 0.025-0.00625 nm; not in the default list)
 #   scripts/study.sh --preset accurate quadrature  the last pad point's snap (Type II at 90, Type III at 85
-#                                               deg, third level) with 10-20 pad points and d bracketed to
-#                                               1e-6 nm (quadrature-accurate.json; not in the default list)
+#                                               deg, third level) with 6-20 pad points and d bracketed to
+#                                               1e-4 nm, and with 6 to 1e-6 nm (quadrature-accurate.json;
+#                                               not in the default list)
+#   scripts/study.sh --preset accurate remnants-mesh  the remnants sweep's third level checked by another mesh
+#                                               with the same cells at the front (remnants-mesh-accurate.json:
+#                                               Type II at 90, Type III at 85, h = 15 nm at 85 and 90 deg;
+#                                               not in the default list)
 #   scripts/study.sh --check --preset fast      only check that every scene is valid input
 #                                               (needs build/spatula; runs nothing)
 set -euo pipefail
@@ -64,8 +69,9 @@ results=results/study-$preset
 # length one that puts Q between vertices (invalid input). The remnants
 # sweep exists only as a preset's own file (remnants-accurate.json: the
 # entries that peel down to the last pad point, again with a third level of
-# refinement at the front, since that snap is not converged on two); a
-# preset without one leaves it out.
+# refinement at the front, 14 pad points per face and d bracketed to 1e-6 nm,
+# since that snap is not converged on the preset); a preset without one
+# leaves it out.
 sweeps=()
 own=()
 for name in "${@:-angles thickness shaft remnants}"; do
