@@ -103,9 +103,11 @@ PY
 echo "OK     the alpha* table equals the runs' summaries"
 
 # A finer run of an entry (here a copy of III-90 with its alpha* moved by
-# 0.5 degrees, standing for a third level of refinement) replaces it in the
-# alpha* table, marked, and is compared with it in a section of its own.
-copy_run III-90 remnants/III-90 's["alpha_star_deg"] += 0.5'
+# 0.5 degrees and 14 pad points and a bracket of 1e-6 nm in its parameters,
+# standing for a third level of refinement) replaces it in the alpha* table,
+# marked, with those settings named, and is compared with it in a section of
+# its own.
+copy_run III-90 remnants/III-90 's["alpha_star_deg"] += 0.5; s["parameters"]["Mesh"]["Pad quadrature points"] = "14"; s["parameters"]["Step control"]["Minimum step"] = "1e-06"'
 report " with a finer run"
 /usr/bin/python3 - "$work" <<'PY' || fail "the finer run in the table and its section"
 import json, os, sys
@@ -120,8 +122,13 @@ assert row.split(" | ")[3].strip(" |") == f"{fine:.3f} †", row
 assert "| III-60 |" not in md, "only the entries that ran again are compared"
 line = next(l for l in md.splitlines() if l.startswith("| III-90 |"))
 assert f"| {coarse['alpha_star_deg']:.3f} | {fine:.3f} | +0.500 |" in line, line
+settings = "14 pad points per face and d bracketed to 1e-6 nm"
+footnote = next(l for l in md.splitlines() if l.startswith("† "))
+assert settings in footnote, footnote
+section = md[md.index("## The snap of the last pad point"):].split("\n\n")[1]
+assert settings in section, section
 PY
-echo "OK     a finer run of an entry shows in the alpha* table (marked) and beside the study's run"
+echo "OK     a finer run of an entry shows in the alpha* table (marked, its pad points and bracket named) and beside the study's run"
 
 # The load-step check (here copies of I-30 as it is, of III-60 with its
 # alpha* moved by 0.02 degrees and of III-90 as a failed run, standing for
