@@ -121,9 +121,10 @@ def run(jobs, only, spatula):
 # degree, pad points): how far they are from it is how well it has converged,
 # and errors below that are not resolved. The first that has run to
 # detachment is used.
+CHECKS_Q6 = ["p2-120x6-q6-a2", "p3-60x3-q8-a2"]
 REFERENCES = {"p2-60x3-q14-a3-d6": ["p2-120x6-q14-a2-d6", "p2-60x3-q20-a3-d6"],
-              "p2-60x3-q6-a3": ["p2-120x6-q6-a2", "p3-60x3-q8-a2"],
-              "p2-120x6-q6-a2": [], "p3-120x6-q8": [], "p2-240x12-q6": []}
+              "p2-60x3-q6-a3": CHECKS_Q6, "p2-120x6-q6-a2": ["p3-60x3-q8-a2"],
+              "p3-120x6-q8": CHECKS_Q6, "p2-240x12-q6": CHECKS_Q6}
 
 
 def load(scene, failed=None):
